@@ -22,6 +22,7 @@ inline bool aidingOptionsFrom(const Args& args, PipelineOptions& options) {
     const auto model = sim::imuPreset(*preset);
     if (!model) throw UsageError("--imu: unknown preset '" + *preset + "'");
     options.noise = sim::noiseFromModel(*model);
+    options.initial_sigma = sim::initialUncertaintyFromModel(*model, options.initial_sigma);
   }
   options.rest_capture_s = args.number("rest-capture-s", options.rest_capture_s);
   if (!(options.rest_capture_s > 0.0)) throw UsageError("--rest-capture-s must be positive");

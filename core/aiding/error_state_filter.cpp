@@ -9,32 +9,63 @@
 namespace sd {
 
 namespace {
-template <int Row>
-Eigen::Matrix<double, 1, 15> unitRow() {
-  Eigen::Matrix<double, 1, 15> h = Eigen::Matrix<double, 1, 15>::Zero();
-  h(Row) = 1.0;
-  return h;
-}
-Eigen::Matrix<double, 1, 15> unitRow(int i) {
-  Eigen::Matrix<double, 1, 15> h = Eigen::Matrix<double, 1, 15>::Zero();
+using es::kAccelBias;
+using es::kAtt;
+using es::kGyroBias;
+using es::kGyroScale;
+using es::kPos;
+using es::kVel;
+
+ErrorRow unitRow(int i) {
+  ErrorRow h = ErrorRow::Zero();
   h(i) = 1.0;
   return h;
+}
+
+// Heading is unobservable from zero velocity and from the non-holonomic constraint, but the filter's
+// velocity-heading correlations are built around the estimated velocity: a stop reached with 0.2 m/s of
+// velocity error would "see" heading (the linearisation error of an EKF), and the solution would turn
+// over-confident in heading after every leg. So ZUPT and NHC leave heading and the gyro z-row
+// scale/misalignment alone (consider states, Schmidt 1966): their gain is zeroed and only their
+// covariance follows.
+}  // namespace
+
+const ErrorVector& headingHeld() {
+  static const ErrorVector mask = [] {
+    ErrorVector m = ErrorVector::Ones();
+    m(kAtt + 2) = 0.0;
+    m.segment<3>(kGyroScale + 6).setZero();
+    return m;
+  }();
+  return mask;
+}
+
+namespace {
+void resetScalePrior(ErrorCovariance& P, double sigma) {
+  P.middleRows<9>(kGyroScale).setZero();
+  P.middleCols<9>(kGyroScale).setZero();
+  P.block<9, 9>(kGyroScale, kGyroScale).diagonal().setConstant(sigma * sigma);
 }
 }  // namespace
 
 ErrorStateFilter::ErrorStateFilter(const AidingOptions& options, const ImuNoise& noise,
                                    const InitialUncertainty& init, double hold_height_m)
     : options_(options), noise_(noise), hold_height_m_(hold_height_m) {
-  Vector15d sigma;
-  sigma << Eigen::Vector3d::Constant(init.position_m), Eigen::Vector3d::Constant(init.velocity_m_s),
-      init.roll_pitch_rad, init.roll_pitch_rad, init.yaw_rad, Eigen::Vector3d::Constant(init.gyro_bias_rad_s),
-      Eigen::Vector3d::Constant(init.accel_bias_m_s2);
+  ErrorVector sigma = ErrorVector::Zero();
+  sigma.segment<3>(kPos).setConstant(init.position_m);
+  sigma.segment<3>(kVel).setConstant(init.velocity_m_s);
+  sigma.segment<3>(kAtt) << init.roll_pitch_rad, init.roll_pitch_rad, init.yaw_rad;
+  sigma.segment<3>(kGyroBias).setConstant(init.gyro_bias_rad_s);
+  sigma.segment<3>(kAccelBias).setConstant(init.accel_bias_m_s2);
   P_ = sigma.cwiseAbs2().asDiagonal();
+  resetScalePrior(P_, noise_.gyro_scale_misalignment);
   record_.P_post = P_;
   record_.f_cross.setZero();
   record_.C_n_b.setIdentity();
   record_.coriolis.setZero();
   record_.w_in_cross.setZero();
+  record_.scale_coupling.setZero();
+  record_.samples = 1;  // the initial output
 }
 
 void ErrorStateFilter::setBiases(const Eigen::Vector3d& gyro_rad_s, const Eigen::Vector3d& accel_m_s2) {
@@ -42,78 +73,147 @@ void ErrorStateFilter::setBiases(const Eigen::Vector3d& gyro_rad_s, const Eigen:
   accel_bias_ = accel_m_s2;
 }
 
-Matrix15d applyErrorDynamics(const FilterRecord& r, const Matrix15d& X) {
-  Matrix15d y;
-  y.middleRows<3>(0) = X.middleRows<3>(3);
-  y.middleRows<3>(3).noalias() = r.f_cross * X.middleRows<3>(6);
-  y.middleRows<3>(3).noalias() += r.C_n_b * X.middleRows<3>(12);
-  y.middleRows<3>(3).noalias() -= r.coriolis * X.middleRows<3>(3);
-  y.middleRows<3>(6).noalias() = -r.w_in_cross * X.middleRows<3>(6);
-  y.middleRows<3>(6).noalias() -= r.C_n_b * X.middleRows<3>(9);
-  y.bottomRows<6>().setZero();
+void ErrorStateFilter::setNoise(const ImuNoise& noise) {
+  if (noise.gyro_scale_misalignment != noise_.gyro_scale_misalignment) {
+    resetScalePrior(P_, noise.gyro_scale_misalignment);
+  }
+  noise_ = noise;
+}
+
+void ErrorStateFilter::compensate(ImuSample& s) const {
+  s.dtheta_rad -= gyro_bias_ * s.dt_s;
+  s.dtheta_rad -= gyro_scale_ * s.dtheta_rad;  // (I + K)^-1 to first order
+  s.dvel_m_s -= accel_bias_ * s.dt_s;
+}
+
+ErrorCovariance applyErrorDynamics(const FilterRecord& r, const ErrorCovariance& X) {
+  ErrorCovariance y;
+  y.middleRows<3>(kPos) = X.middleRows<3>(kVel);
+  y.middleRows<3>(kVel).noalias() = r.f_cross * X.middleRows<3>(kAtt);
+  y.middleRows<3>(kVel).noalias() += r.C_n_b * X.middleRows<3>(kAccelBias);
+  y.middleRows<3>(kVel).noalias() -= r.coriolis * X.middleRows<3>(kVel);
+  y.middleRows<3>(kAtt).noalias() = -r.w_in_cross * X.middleRows<3>(kAtt);
+  y.middleRows<3>(kAtt).noalias() -= r.C_n_b * X.middleRows<3>(kGyroBias);
+  y.middleRows<3>(kAtt).noalias() -= r.scale_coupling * X.middleRows<9>(kGyroScale);
+  y.bottomRows<es::kStates - kGyroBias>().setZero();
   return y;
 }
 
-Matrix15d propagateCovariance(const FilterRecord& r, const Matrix15d& P) {
+ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance& P) {
   const ImuNoise& noise = r.noise;
   const double dt = r.dt_s;
   // Phi P Phi^T with Phi = I + F dt, as M = Phi P, then M Phi^T = M + dt (F M^T)^T.
-  const Matrix15d m = P + dt * applyErrorDynamics(r, P);
-  const Matrix15d mt = m.transpose();
-  Matrix15d out = m + dt * applyErrorDynamics(r, mt).transpose();
-  // Discrete process noise: white sensor noise resolved into NED, bias random walks.
+  const ErrorCovariance m = P + dt * applyErrorDynamics(r, P);
+  const ErrorCovariance mt = m.transpose();
+  ErrorCovariance out = m + dt * applyErrorDynamics(r, mt).transpose();
+  // Discrete process noise: white sensor noise resolved into NED, random walks of the sensor states.
   const Eigen::Matrix3d qa = r.C_n_b * noise.accel_white_m_s2_sqrt_hz.cwiseAbs2().asDiagonal() * r.C_n_b.transpose();
   const Eigen::Matrix3d qg = r.C_n_b * noise.gyro_white_rad_s_sqrt_hz.cwiseAbs2().asDiagonal() * r.C_n_b.transpose();
-  out.block<3, 3>(3, 3) += qa * dt;
-  out.block<3, 3>(6, 6) += qg * dt;
-  const double sf = noise.gyro_scale_misalignment * r.rotation_rad;
-  out.block<3, 3>(6, 6).diagonal().array() += sf * sf;
-  out.block<3, 3>(9, 9).diagonal() += noise.gyro_bias_walk_rad_s_sqrt_s.cwiseAbs2() * dt;
-  out.block<3, 3>(12, 12).diagonal() += noise.accel_bias_walk_m_s2_sqrt_s.cwiseAbs2() * dt;
+  out.block<3, 3>(kVel, kVel) += qa * dt;
+  out.block<3, 3>(kAtt, kAtt) += qg * dt;
+  out.block<3, 3>(kGyroBias, kGyroBias).diagonal() += noise.gyro_bias_walk_rad_s_sqrt_s.cwiseAbs2() * dt;
+  out.block<3, 3>(kAccelBias, kAccelBias).diagonal() += noise.accel_bias_walk_m_s2_sqrt_s.cwiseAbs2() * dt;
+  const double qk = noise.gyro_scale_walk_per_sqrt_s * noise.gyro_scale_walk_per_sqrt_s * dt;
+  out.block<9, 9>(kGyroScale, kGyroScale).diagonal().array() += qk;
   return 0.5 * (out + out.transpose());
 }
 
-void ErrorStateFilter::predict(const FilterEpoch& e) {
-  record_.f_cross = skew(e.earth.specific_force_n_m_s2);
-  record_.C_n_b = e.nav.C_n_b;
-  record_.coriolis = skew(2.0 * e.earth.omega_ie_n + e.earth.omega_en_n);
-  record_.w_in_cross = skew(e.earth.omega_ie_n + e.earth.omega_en_n);
-  record_.dt_s = e.dt_s;
+void ErrorStateFilter::beginEpoch() {
+  acc_dt_s_ = 0.0;
+  acc_C_dt_.setZero();
+  acc_f_dt_.setZero();
+  acc_scale_.setZero();
+  acc_dtheta_b_.setZero();
+  acc_samples_ = 0;
+  acc_all_zupt_ = true;
+}
+
+bool ErrorStateFilter::step(NavState& nav, const EpochEarth& earth, const ImuSample& s, bool zupt) {
+  corrected_ = false;
+  const double dt = s.dt_s;
+  acc_dt_s_ += dt;
+  acc_C_dt_ += nav.C_n_b * dt;
+  acc_f_dt_ += earth.specific_force_n_m_s2 * dt;
+  // C_n_b Omega(dtheta): column 3i + j couples dK(i, j), i.e. C_n_b column i times dtheta_j.
+  for (int i = 0; i < 3; ++i) acc_scale_.middleCols<3>(3 * i) += nav.C_n_b.col(i) * s.dtheta_rad.transpose();
+  acc_dtheta_b_ += s.dtheta_rad;
+  ++acc_samples_;
+  acc_all_zupt_ = acc_all_zupt_ && zupt;
+  last_earth_ = earth;
+  // Close the epoch at the sample nearest the interval.
+  if (acc_dt_s_ + 0.5 * dt < options_.covariance_interval_s) return false;
+  predict(earth);
+  measure(nav, earth);
+  beginEpoch();
+  return true;
+}
+
+bool ErrorStateFilter::close() {
+  if (acc_samples_ == 0) return false;
+  predict(last_earth_);
+  record_.dx_injected.setZero();
+  record_.P_post = P_;
+  corrected_ = false;
+  beginEpoch();
+  return true;
+}
+
+void ErrorStateFilter::predict(const EpochEarth& earth) {
+  const double dt = acc_dt_s_;
+  record_.dt_s = dt;
+  record_.C_n_b = acc_C_dt_ / dt;
+  record_.f_cross = skew(acc_f_dt_ / dt);
+  record_.scale_coupling = acc_scale_ / dt;
+  record_.coriolis = skew(2.0 * earth.omega_ie_n + earth.omega_en_n);
+  record_.w_in_cross = skew(earth.omega_ie_n + earth.omega_en_n);
   record_.noise = noise_;
-  record_.rotation_rad = e.rotation_rad;
+  record_.samples = acc_samples_;
   P_ = propagateCovariance(record_, P_);
 }
 
-void ErrorStateFilter::scalarUpdate(const Eigen::Matrix<double, 1, 15>& h, double z, double r) {
-  const Vector15d pht = P_ * h.transpose();
+void ErrorStateFilter::scalarUpdate(const ErrorRow& h, double z, double r, const ErrorVector* gain_mask) {
+  const ErrorVector pht = P_ * h.transpose();
   const double s = h.dot(pht) + r;
   if (!(s > 0.0)) return;
-  const Vector15d k = pht / s;
+  ErrorVector k = pht / s;
+  if (gain_mask) {
+    // A sub-optimal gain (some states held): the Joseph form (I - k h) P (I - k h)^T + r k k^T,
+    // expanded for a rank-one update, keeps P the covariance of the error actually left.
+    k = k.cwiseProduct(*gain_mask);
+    P_.noalias() -= k * pht.transpose();
+    P_.noalias() -= pht * k.transpose();
+    P_.noalias() += (s * k) * k.transpose();
+  } else {
+    P_.noalias() -= k * pht.transpose();
+  }
   dx_ += k * (z - h.dot(dx_));
-  P_.noalias() -= k * pht.transpose();
 }
 
-bool ErrorStateFilter::update(NavState& nav, const Eigen::Vector3d& gyro_rad_s, bool stationary,
-                              const EpochEarth& earth) {
+void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
   dx_.setZero();
   bool measured = false;
+  bool stationary = acc_all_zupt_;
   const double r_zupt = options_.zupt_sigma_m_s * options_.zupt_sigma_m_s;
-  const Eigen::Matrix3d s_zupt = P_.block<3, 3>(3, 3) + r_zupt * Eigen::Matrix3d::Identity();
-  const bool zupt_consistent = nav.vel_n_m_s.dot(s_zupt.ldlt().solve(nav.vel_n_m_s)) < options_.zupt_gate_chi2;
-  if (stationary && options_.zupt && !zupt_consistent) ++rejected_zupts_;
-  stationary = stationary && zupt_consistent;  // a rejected stop gets no ZARU either
   if (stationary && options_.zupt) {
-    for (int i = 0; i < 3; ++i) scalarUpdate(unitRow(3 + i), nav.vel_n_m_s(i), r_zupt);
+    const Eigen::Matrix3d s_zupt = P_.block<3, 3>(kVel, kVel) + r_zupt * Eigen::Matrix3d::Identity();
+    if (nav.vel_n_m_s.dot(s_zupt.ldlt().solve(nav.vel_n_m_s)) >= options_.zupt_gate_chi2) {
+      ++rejected_zupts_;
+      stationary = false;  // a rejected stop gets no ZARU either
+    }
+  }
+  if (stationary && options_.zupt) {
+    for (int i = 0; i < 3; ++i) scalarUpdate(unitRow(kVel + i), nav.vel_n_m_s(i), r_zupt, &headingHeld());
     measured = true;
   }
-  if (stationary && options_.zaru && record_.dt_s > 0.0) {
-    // A still body turns with the earth: expected rate C_b_n w_ie. The mean rate over the interval has
-    // the per-sample white-noise variance N^2 / dt.
+  if (stationary && options_.zaru) {
+    // A still body turns with the earth: expected rate C_b_n w_ie. The mean rate over the epoch has
+    // the white-noise variance N^2 / dt (dK w_ie is below 1e-6 rad/s and left out of H).
+    const Eigen::Vector3d rate = acc_dtheta_b_ / acc_dt_s_;
     const Eigen::Vector3d expected = nav.C_n_b.transpose() * earth.omega_ie_n;
     for (int i = 0; i < 3; ++i) {
       const double n = noise_.gyro_white_rad_s_sqrt_hz(i);
-      const double r = n * n / record_.dt_s + options_.zaru_floor_rad_s * options_.zaru_floor_rad_s;
-      scalarUpdate(unitRow(9 + i), gyro_rad_s(i) - expected(i), r);
+      const double r = n * n / acc_dt_s_ + options_.zaru_floor_rad_s * options_.zaru_floor_rad_s;
+      scalarUpdate(unitRow(kGyroBias + i), rate(i) - expected(i), r);
     }
     measured = true;
   }
@@ -124,15 +224,15 @@ bool ErrorStateFilter::update(NavState& nav, const Eigen::Vector3d& gyro_rad_s, 
     const Eigen::Matrix3d h_phi = -c_b_n * skew(nav.vel_n_m_s);
     const double r = options_.nhc_sigma_m_s * options_.nhc_sigma_m_s;
     for (int i = 1; i < 3; ++i) {
-      Eigen::Matrix<double, 1, 15> h = Eigen::Matrix<double, 1, 15>::Zero();
-      h.segment<3>(3) = c_b_n.row(i);
-      h.segment<3>(6) = h_phi.row(i);
-      scalarUpdate(h, v_b(i), r);
+      ErrorRow h = ErrorRow::Zero();
+      h.segment<3>(kVel) = c_b_n.row(i);
+      h.segment<3>(kAtt) = h_phi.row(i);
+      scalarUpdate(h, v_b(i), r, &headingHeld());
     }
     measured = true;
   }
   if (options_.height_hold) {
-    scalarUpdate(-unitRow<2>(), nav.height_m - hold_height_m_, options_.height_sigma_m * options_.height_sigma_m);
+    scalarUpdate(-unitRow(kPos + 2), nav.height_m - hold_height_m_, options_.height_sigma_m * options_.height_sigma_m);
     measured = true;
   }
   P_ = 0.5 * (P_ + P_.transpose());
@@ -140,9 +240,9 @@ bool ErrorStateFilter::update(NavState& nav, const Eigen::Vector3d& gyro_rad_s, 
   if (measured) {
     inject(nav, earth);
     record_.dx_injected = dx_;
+    corrected_ = true;
   }
   record_.P_post = P_;
-  return measured;
 }
 
 Eigen::Matrix3d ErrorStateFilter::stillAccelResidualCov(const NavState& nav, double gravity_m_s2, double dt_s) const {
@@ -151,32 +251,34 @@ Eigen::Matrix3d ErrorStateFilter::stillAccelResidualCov(const NavState& nav, dou
   h.leftCols<3>() = -nav.C_n_b.transpose() * skew(Eigen::Vector3d(0.0, 0.0, gravity_m_s2));
   h.rightCols<3>().setIdentity();
   Eigen::Matrix<double, 6, 6> p;
-  p << P_.block<3, 3>(6, 6), P_.block<3, 3>(6, 12), P_.block<3, 3>(12, 6), P_.block<3, 3>(12, 12);
+  p << P_.block<3, 3>(kAtt, kAtt), P_.block<3, 3>(kAtt, kAccelBias), P_.block<3, 3>(kAccelBias, kAtt),
+      P_.block<3, 3>(kAccelBias, kAccelBias);
   Eigen::Matrix3d s = h * p * h.transpose();
   s.diagonal() += noise_.accel_white_m_s2_sqrt_hz.cwiseAbs2() / dt_s;
   return s;
 }
 
 Eigen::Matrix3d ErrorStateFilter::stillGyroResidualCov(double dt_s) const {
-  Eigen::Matrix3d s = P_.block<3, 3>(9, 9);
+  Eigen::Matrix3d s = P_.block<3, 3>(kGyroBias, kGyroBias);
   s.diagonal() += noise_.gyro_white_rad_s_sqrt_hz.cwiseAbs2() / dt_s;
   return s;
 }
 
 void ErrorStateFilter::inject(NavState& nav, const EpochEarth& earth) {
   applyCorrection(nav, dx_, earth);
-  gyro_bias_ += dx_.segment<3>(9);
-  accel_bias_ += dx_.segment<3>(12);
+  gyro_bias_ += dx_.segment<3>(kGyroBias);
+  accel_bias_ += dx_.segment<3>(kAccelBias);
+  gyro_scale_ += Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(dx_.data() + kGyroScale);
 }
 
-void applyCorrection(NavState& nav, const Vector15d& dx, const EpochEarth& earth) {
+void applyCorrection(NavState& nav, const ErrorVector& dx, const EpochEarth& earth) {
   // Errors are estimate - truth: remove them. Position error is in NED metres.
   nav.lat_rad -= dx(0) / (earth.meridian_radius_m + nav.height_m);
   nav.lon_rad -= dx(1) / ((earth.prime_vertical_radius_m + nav.height_m) * std::cos(nav.lat_rad));
   nav.height_m += dx(2);
-  nav.vel_n_m_s -= dx.segment<3>(3);
+  nav.vel_n_m_s -= dx.segment<3>(kVel);
   // C_true = (I + [phi x]) C_est, to first order exp(phi) C_est.
-  const Eigen::Vector3d phi = dx.segment<3>(6);
+  const Eigen::Vector3d phi = dx.segment<3>(kAtt);
   nav.q_n_b = (quatFromRotationVector(phi) * nav.q_n_b).normalized();
   nav.C_n_b = dcmFromRotationVector(phi) * nav.C_n_b;
 }

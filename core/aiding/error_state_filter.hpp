@@ -1,30 +1,44 @@
 #pragma once
-// Error-state (indirect) Kalman filter on top of the strapdown mechanization, 15 states:
+// Error-state (indirect) Kalman filter on top of the strapdown mechanization, 24 states:
 //   [0..2] position error NED [m], [3..5] velocity error NED [m/s], [6..8] attitude error phi [rad]
-//   (C_est = (I - [phi x]) C_true), [9..11] gyro bias error [rad/s], [12..14] accel bias error [m/s^2].
-// Errors are estimate minus truth, biases truth minus estimate, so a bias-corrected measurement reads
-// truth + bias error. Closed loop: every update is injected into the navigation state and the bias
+//   (C_est = (I - [phi x]) C_true), [9..11] gyro bias error [rad/s], [12..14] accel bias error [m/s^2],
+//   [15..23] gyro scale-factor and misalignment error dK [-], row-major (the gyro reads (I + K) w + b).
+// Errors are estimate minus truth; biases and dK truth minus estimate, so a compensated gyro reads
+// w + dbg + dK w. Closed loop: every update is injected into the navigation state and the sensor
 // estimates, and the error state returns to zero.
 //
 // Error dynamics (Groves 2013, Eq. 14.63-14.65, local-navigation-frame form, curvature couplings of a
-// metre-scale cart dropped):
+// metre-scale cart dropped; the scale/misalignment term from Eq. 14.7):
 //   d(dr)/dt = dv
 //   d(dv)/dt = [f_n x] phi + C_n_b dba - (2 w_ie + w_en) x dv
-//   d(phi)/dt = -w_in x phi - C_n_b dbg
-// Covariance propagation exploits the sparsity of F (two block-sparse products per epoch).
+//   d(phi)/dt = -w_in x phi - C_n_b (dbg + dK w_b)
+// dK matters because a cart turns one way: a 0.8 % z scale factor is 14 deg of heading after five
+// laps, an error that grows with the turned angle, not as a random walk.
+//
+// Covariance epochs: the mechanization runs at the sample rate; the covariance is propagated, and the
+// measurements applied, once per `covariance_interval_s` over the accumulated interval (the couplings
+// averaged over it). A cart's error dynamics are slow against 20 ms, and it cuts the cost per sample
+// by the number of samples per epoch.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
 
 #include "core/aiding/imu_noise.hpp"
+#include "core/nav/imu_sample.hpp"
 #include "core/nav/nav_state.hpp"
 #include "core/nav/strapdown.hpp"
 
 namespace sd {
 
-using Vector15d = Eigen::Matrix<double, 15, 1>;
-using Matrix15d = Eigen::Matrix<double, 15, 15>;
+namespace es {  // error-state layout
+constexpr int kPos = 0, kVel = 3, kAtt = 6, kGyroBias = 9, kAccelBias = 12, kGyroScale = 15;
+constexpr int kStates = 24;
+}  // namespace es
+
+using ErrorVector = Eigen::Matrix<double, es::kStates, 1>;
+using ErrorCovariance = Eigen::Matrix<double, es::kStates, es::kStates>;
+using ErrorRow = Eigen::Matrix<double, 1, es::kStates>;
 
 struct AidingOptions {
   bool zupt = true;          // velocity = 0 while stationary
@@ -34,43 +48,37 @@ struct AidingOptions {
   double zupt_sigma_m_s = 0.003;
   double nhc_sigma_m_s = 0.05;
   double height_sigma_m = 0.01;
-  // ZARU noise: the per-sample gyro noise (from ImuNoise) plus this floor for unmodelled motion.
+  // ZARU noise: the gyro white noise over the epoch plus this floor for unmodelled motion.
   double zaru_floor_rad_s = 1e-5;
   // Innovation gate for ZUPT (3-dof chi-square): a "stop" whose velocity the filter cannot explain
   // (a detector false alarm mid-push) is rejected instead of wrecking attitude and biases.
   double zupt_gate_chi2 = 21.1;  // chi2(3) 99.99 %
+  double covariance_interval_s = 0.02;  // 0: every sample
 };
 
 // 1-sigma of the initial errors.
 struct InitialUncertainty {
   double position_m = 1e-3;
   double velocity_m_s = 0.01;
-  double roll_pitch_rad = 0.0087;  // 0.5 deg
-  double yaw_rad = 0.035;          // 2 deg
+  double roll_pitch_rad = 0.0087;   // 0.5 deg
+  double yaw_rad = 0.035;           // 2 deg
   double gyro_bias_rad_s = 0.0175;  // 1 deg/s
   double accel_bias_m_s2 = 0.5;     // 50 mg
 };
 
-// What the filter needs from one epoch of the mechanization.
-struct FilterEpoch {
-  const NavState& nav;
-  const EpochEarth& earth;
-  double dt_s;
-  double rotation_rad = 0.0;  // |dtheta| of the interval (for the scale-factor/misalignment noise)
-};
-
-// The covariance-relevant record of one epoch, kept for the RTS smoother: the propagation that led
-// into this epoch (F blocks, dt), the covariance after its updates and the correction injected.
+// The record of one covariance epoch, kept for the RTS smoother: the propagation that led into it
+// (couplings averaged over the interval), the covariance after its updates and the correction injected.
 struct FilterRecord {
-  Matrix15d P_post;            // after this epoch's updates
-  Eigen::Matrix3d f_cross;     // [f_n x]
-  Eigen::Matrix3d C_n_b;
+  ErrorCovariance P_post;
+  Eigen::Matrix3d f_cross;     // [f_n x], mean over the interval
+  Eigen::Matrix3d C_n_b;       // mean over the interval
   Eigen::Matrix3d coriolis;    // [(2 w_ie + w_en) x]
   Eigen::Matrix3d w_in_cross;  // [w_in x]
+  Eigen::Matrix<double, 3, 9> scale_coupling;  // mean of C_n_b Omega(w_b): d(phi)/dt = -this * dK
   double dt_s = 0.0;
   ImuNoise noise;              // process noise in force over the interval
-  double rotation_rad = 0.0;   // body rotation over the interval
-  Vector15d dx_injected = Vector15d::Zero();  // the correction applied at this epoch (pre-reset)
+  std::uint32_t samples = 0;   // outputs the epoch covers (the last is the one corrected)
+  ErrorVector dx_injected = ErrorVector::Zero();  // the correction applied at this epoch
 };
 
 class ErrorStateFilter {
@@ -78,21 +86,28 @@ class ErrorStateFilter {
   ErrorStateFilter(const AidingOptions& options, const ImuNoise& noise, const InitialUncertainty& init,
                    double hold_height_m);
 
-  // Propagate the covariance over the interval the mechanization just integrated.
-  void predict(const FilterEpoch& e);
-  // Apply this epoch's measurements; corrects `nav` (closed loop) and the bias estimates.
-  // `gyro_rad_s` is the bias-corrected mean body rate over the interval. Returns true when corrected.
-  bool update(NavState& nav, const Eigen::Vector3d& gyro_rad_s, bool stationary, const EpochEarth& earth);
+  // Removes the estimated gyro/accel biases and gyro scale/misalignment from a sample's increments.
+  void compensate(ImuSample& s) const;
+
+  // One mechanization step of a compensated sample (`nav` the state after it). Accumulates the
+  // interval; when a covariance epoch completes, propagates and applies the measurements (ZUPT/ZARU
+  // when every sample of the epoch had `zupt`, NHC otherwise), correcting `nav` in place. Returns true
+  // when an epoch completed (lastRecord() is then new); corrected() says whether nav changed.
+  bool step(NavState& nav, const EpochEarth& earth, const ImuSample& compensated, bool zupt);
+  // Completes a partial epoch by propagation only (end of input), so the records cover every output.
+  bool close();
+  bool corrected() const { return corrected_; }
 
   const Eigen::Vector3d& gyroBias_rad_s() const { return gyro_bias_; }
   const Eigen::Vector3d& accelBias_m_s2() const { return accel_bias_; }
+  const Eigen::Matrix3d& gyroScale() const { return gyro_scale_; }
   void setBiases(const Eigen::Vector3d& gyro_rad_s, const Eigen::Vector3d& accel_m_s2);
-  void setNoise(const ImuNoise& noise) { noise_ = noise; }
+  // New noise figures (e.g. from the start-of-run rest); resets the dK prior when its sigma changed.
+  void setNoise(const ImuNoise& noise);
   const ImuNoise& noise() const { return noise_; }
-  const Matrix15d& covariance() const { return P_; }
+  const ErrorCovariance& covariance() const { return P_; }
   const AidingOptions& options() const { return options_; }
 
-  // The last epoch's record (valid after update()).
   const FilterRecord& lastRecord() const { return record_; }
 
   // Covariances of the still-sensor residuals r_f = f + C_b_n g_n and r_w = w - C_b_n w_ie for a
@@ -102,26 +117,46 @@ class ErrorStateFilter {
   std::uint64_t rejectedZupts() const { return rejected_zupts_; }
 
  private:
-  void scalarUpdate(const Eigen::Matrix<double, 1, 15>& h, double z, double r);
+  void beginEpoch();
+  void predict(const EpochEarth& earth);
+  void measure(NavState& nav, const EpochEarth& earth);
+  // gain_mask: 0 for states this measurement must not correct (their gain is zeroed).
+  void scalarUpdate(const ErrorRow& h, double z, double r, const ErrorVector* gain_mask = nullptr);
   void inject(NavState& nav, const EpochEarth& earth);
 
   AidingOptions options_;
   ImuNoise noise_;
   double hold_height_m_;
-  Matrix15d P_;
-  Vector15d dx_ = Vector15d::Zero();
+  ErrorCovariance P_;
+  ErrorVector dx_ = ErrorVector::Zero();
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d gyro_scale_ = Eigen::Matrix3d::Zero();
   FilterRecord record_;
+  bool corrected_ = false;
   std::uint64_t rejected_zupts_ = 0;
+
+  // The epoch being accumulated.
+  double acc_dt_s_ = 0.0;
+  Eigen::Matrix3d acc_C_dt_ = Eigen::Matrix3d::Zero();     // sum of C_n_b dt
+  Eigen::Vector3d acc_f_dt_ = Eigen::Vector3d::Zero();     // sum of f_n dt
+  Eigen::Matrix<double, 3, 9> acc_scale_ = Eigen::Matrix<double, 3, 9>::Zero();  // sum of C_n_b Omega(dtheta)
+  Eigen::Vector3d acc_dtheta_b_ = Eigen::Vector3d::Zero();  // compensated body rotation
+  std::uint32_t acc_samples_ = 0;
+  bool acc_all_zupt_ = true;
+  EpochEarth last_earth_;
 };
 
-// Sparse F * X for the F of a record (rows of bias states are zero).
-Matrix15d applyErrorDynamics(const FilterRecord& r, const Matrix15d& X);
+// Sparse F * X for the F of a record (rows of sensor states are zero).
+ErrorCovariance applyErrorDynamics(const FilterRecord& r, const ErrorCovariance& X);
 // Phi P Phi^T + Q over the record's interval, with Phi = I + F dt.
-Matrix15d propagateCovariance(const FilterRecord& r, const Matrix15d& P);
+ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance& P);
+
+// 1 for every state, 0 for heading and the gyro z-row dK: the states no ZUPT/NHC corrects (see the
+// comment in the source); the smoother holds them too.
+const ErrorVector& headingHeld();
 
 // Convert an error-state correction into a corrected navigation state (the closed-loop injection).
-void applyCorrection(NavState& nav, const Vector15d& dx, const EpochEarth& earth);
+void applyCorrection(NavState& nav, const ErrorVector& dx, const EpochEarth& earth);
 
 }  // namespace sd

@@ -14,9 +14,10 @@ struct ImuNoise {
   Eigen::Vector3d accel_white_m_s2_sqrt_hz = Eigen::Vector3d::Constant(1e-3);
   Eigen::Vector3d gyro_bias_walk_rad_s_sqrt_s = Eigen::Vector3d::Constant(1e-6);
   Eigen::Vector3d accel_bias_walk_m_s2_sqrt_s = Eigen::Vector3d::Constant(1e-5);
-  // Unmodelled gyro scale-factor and misalignment, as a fraction of each rotation: a turn of angle a
-  // adds (fraction * a)^2 of attitude variance per axis. Cheap units are specified below 1 %.
+  // 1-sigma of each gyro scale-factor and misalignment term (fraction; the prior of the filter's dK
+  // states). Cheap units are specified below 1 %. The terms may wander slowly (temperature).
   double gyro_scale_misalignment = 0.01;
+  double gyro_scale_walk_per_sqrt_s = 1e-6;
 
   // From per-axis variances of a still window sampled every dt_s. The bias walks are not observable
   // in a short window; they default to values that let each bias move by one per-sample sigma over

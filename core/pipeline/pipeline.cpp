@@ -58,17 +58,23 @@ void Pipeline::finishRest() {
 }
 
 void Pipeline::fillSigmas() {
-  const Matrix15d& p = filter_.covariance();
+  const ErrorCovariance& p = filter_.covariance();
   out_.sigma_pos_ned_m = p.diagonal().head<3>().cwiseMax(0.0).cwiseSqrt();
   out_.sigma_yaw_rad = std::sqrt(std::max(p(8, 8), 0.0));
 }
 
-Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
-  // Detection sees the sample corrected with the biases known now.
+ImuSample Pipeline::calibrated(const ImuSample& raw) const {
   ImuSample s = raw;
-  s.dtheta_rad -= (options_.gyro_bias_rad_s + filter_.gyroBias_rad_s()) * s.dt_s;
-  s.dvel_m_s -= (options_.accel_bias_m_s2 + filter_.accelBias_m_s2()) * s.dt_s;
+  s.dtheta_rad -= options_.gyro_bias_rad_s * s.dt_s;
+  s.dvel_m_s -= options_.accel_bias_m_s2 * s.dt_s;
+  filter_.compensate(s);
   incrementToRate(s);
+  return s;
+}
+
+Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
+  // Detection sees the sample corrected with the sensor errors known now.
+  const ImuSample s = calibrated(raw);
   Pending p{raw, {}, false};
   if (!rest_done_) {
     rest_.push_back(s);
@@ -99,19 +105,15 @@ Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
 }
 
 void Pipeline::process(const Pending& p, bool zupt) {
-  // 1. Calibration: the applied bias window, then the filter's running bias estimates.
-  ImuSample s = p.raw;
-  s.dtheta_rad -= (options_.gyro_bias_rad_s + filter_.gyroBias_rad_s()) * s.dt_s;
-  s.dvel_m_s -= (options_.accel_bias_m_s2 + filter_.accelBias_m_s2()) * s.dt_s;
-  incrementToRate(s);
+  // 1. Calibration: the applied bias window, then the filter's running sensor estimates.
+  const ImuSample s = calibrated(p.raw);
   // 2. Mechanization.
   NavState nav = strapdown_.step(s);
   const EpochEarth& earth = strapdown_.lastEarth();
-  // 3. Aiding (closed loop).
+  // 3. Aiding (closed loop), once per covariance epoch.
   out_.aided = false;
-  if (options_.aiding != AidingMode::None) {
-    filter_.predict({nav, earth, s.dt_s, s.dtheta_rad.norm()});
-    if (filter_.update(nav, s.gyro_rad_s, zupt, earth)) {
+  if (options_.aiding != AidingMode::None && filter_.step(nav, earth, s, zupt)) {
+    if (filter_.corrected()) {
       strapdown_.correct(nav);
       out_.aided = true;
     }
@@ -153,11 +155,13 @@ const std::vector<PipelineOutput>& Pipeline::push(const ImuSample& raw) {
 const std::vector<PipelineOutput>& Pipeline::finish() {
   ready_.clear();
   drain(true);
+  // The last partial covariance epoch, so the smoother's records cover every output.
+  if (options_.aiding != AidingMode::None && filter_.close() && smoother_) smoother_->add(filter_.lastRecord());
   return ready_;
 }
 
 bool Pipeline::smooth(std::vector<PipelineOutput>& outputs) const {
-  if (!smoother_ || smoother_->size() != outputs.size()) return false;
+  if (!smoother_ || smoother_->outputs() != outputs.size()) return false;
   const std::vector<SmoothedEpoch> sm = smoother_->smooth();
   // Radii for the position correction: metre-scale carts, the start's radii are exact enough.
   EpochEarth earth;
@@ -167,8 +171,8 @@ bool Pipeline::smooth(std::vector<PipelineOutput>& outputs) const {
   earth.prime_vertical_radius_m = r.prime_vertical_m;
   for (std::size_t k = 0; k < outputs.size(); ++k) {
     applyCorrection(outputs[k].nav, sm[k].error, earth);
-    outputs[k].gyro_bias_rad_s += sm[k].error.segment<3>(9);
-    outputs[k].accel_bias_m_s2 += sm[k].error.segment<3>(12);
+    outputs[k].gyro_bias_rad_s += sm[k].error.segment<3>(es::kGyroBias);
+    outputs[k].accel_bias_m_s2 += sm[k].error.segment<3>(es::kAccelBias);
     outputs[k].sigma_pos_ned_m = sm[k].sigma.head<3>();
     outputs[k].sigma_yaw_rad = sm[k].sigma(8);
   }

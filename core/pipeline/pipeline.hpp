@@ -53,7 +53,7 @@ struct PipelineOptions {
   AidingOptions aiding_options;
   std::optional<ImuNoise> noise;  // none: from the start-of-run rest
   InitialUncertainty initial_sigma;
-  bool record_for_smoothing = false;  // keep what the RTS smoother needs (about 2.2 kB per sample)
+  bool record_for_smoothing = false;  // keep what the RTS smoother needs (~5 kB per covariance epoch)
   double zupt_lookahead_s = 0.5;      // with aiding only
 };
 
@@ -83,6 +83,7 @@ class Pipeline {
   const PipelineOptions& options() const { return options_; }
   bool restCaptured() const { return rest_done_; }
   const ImuNoise& noise() const { return filter_.noise(); }
+  const ErrorStateFilter& filter() const { return filter_; }
 
   // RTS smoothing of a recorded run (needs record_for_smoothing): `outputs` holds every output of this
   // pipeline in order, the initial one first (current() right after construction). Corrects them in
@@ -95,6 +96,7 @@ class Pipeline {
     DetectorOutput detection;
     bool stationary = false;
   };
+  ImuSample calibrated(const ImuSample& raw) const;
   Pending detect(const ImuSample& raw);
   void process(const Pending& p, bool zupt);
   void drain(bool all);

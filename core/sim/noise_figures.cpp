@@ -1,5 +1,6 @@
 #include "core/sim/noise_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sd::sim {
@@ -17,8 +18,20 @@ ImuNoise noiseFromModel(const ImuErrorModel& m) {
   }
   const double sf = m.gyro.scale_factor.cwiseAbs().maxCoeff();
   const double mis = m.gyro.misalignment.cwiseAbs().maxCoeff();
-  n.gyro_scale_misalignment = std::max(sf + mis, 1e-4);
+  n.gyro_scale_misalignment = std::max({sf, mis, 1e-4});  // one sigma for every dK term
   return n;
+}
+
+InitialUncertainty initialUncertaintyFromModel(const ImuErrorModel& m, InitialUncertainty base) {
+  const NoiseDensities d = noiseDensities(m);
+  // One sigma for all axes: the largest, so no axis is over-confident.
+  const auto combined = [](const Eigen::Vector3d& fixed, const Eigen::Vector3d& turn_on, const Eigen::Vector3d& gm) {
+    return (fixed.cwiseAbs2() + turn_on.cwiseAbs2() + gm.cwiseAbs2()).cwiseSqrt().maxCoeff();
+  };
+  base.gyro_bias_rad_s = std::max(combined(m.gyro.bias, d.gyro_turn_on_sigma_rad_s, d.gyro_bias_sigma_rad_s), 1e-9);
+  base.accel_bias_m_s2 =
+      std::max(combined(m.accel.bias, d.accel_turn_on_sigma_m_s2, d.accel_bias_sigma_m_s2), 1e-9);
+  return base;
 }
 
 }  // namespace sd::sim

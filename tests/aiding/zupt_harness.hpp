@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "core/calib/chi_square.hpp"
 #include "core/nav/units.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/sim/noise_figures.hpp"
 #include "core/sim/presets.hpp"
+#include "core/sim/random.hpp"
 #include "core/sim/scenarios.hpp"
 #include "core/sim/simulate.hpp"
 #include "core/sim/vibration.hpp"
@@ -21,7 +23,8 @@ namespace sd::test {
 struct ZuptRun {
   double final_horizontal_m = 0.0;  // |solution - truth| horizontally at the end
   double max_horizontal_m = 0.0;
-  double mean_horizontal_m = 0.0;   // mean over the run (what smoothing improves)
+  double mean_horizontal_m = 0.0;   // mean over the run
+  double mean_sigma_horizontal_m = 0.0;  // mean over the run of the horizontal 1-sigma
   double path_length_m = 0.0;       // travelled distance (truth)
   double final_sigma_horizontal_m = 0.0;
   double mean_nees_position = 0.0;  // mean over samples of the horizontal position NEES (2 dof)
@@ -30,6 +33,8 @@ struct ZuptRun {
   double false_stationary = 0.0;  // fraction of moving samples (truth) the pipeline called stationary
   double missed_stationary = 0.0; // fraction of still samples it called moving
   double max_stop_yaw_drift_deg = 0.0;  // largest heading-error change across one truly still stretch
+  // Per output sample (after the start-of-run rest): horizontal position NEES (2 dof) and yaw NEES (1 dof).
+  std::vector<double> nees_horizontal, nees_yaw;
 };
 
 struct ZuptConfig {
@@ -43,7 +48,31 @@ struct ZuptConfig {
   bool preset_noise = false;  // noise figures from the preset instead of the start-of-run rest
   DetectorKind detector = DetectorKind::Glrt;
   bool vibration = true;  // the rolling cart shakes while it moves (core/sim/vibration.hpp)
+  // Monte-Carlo truth for consistency checks: the filter's prior must describe how truth is drawn, so
+  // per seed the initial attitude error is drawn from the filter's initial sigma, the gyro scale
+  // factors and misalignments from its dK prior, and the bias priors come from the preset.
+  bool monte_carlo = false;
+  double covariance_interval_s = AidingOptions{}.covariance_interval_s;
+  double zupt_sigma = AidingOptions{}.zupt_sigma_m_s;
 };
+
+// The Monte-Carlo draws of one seed (ZuptConfig::monte_carlo).
+inline void drawMonteCarloTruth(std::uint64_t seed, double scale_sigma, const InitialUncertainty& sigma,
+                                sim::ImuErrorModel& model, NavState& start) {
+  sim::NormalRng rng(seed, 0x6d63);  // a stream of its own
+  for (int i = 0; i < 3; ++i) model.gyro.scale_factor(i) = scale_sigma * rng.next();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) model.gyro.misalignment(i, j) = i == j ? 0.0 : scale_sigma * rng.next();
+  // The filter starts at C_est = (I - [phi x]) C_true with phi ~ N(0, diag(rp, rp, yaw)^2).
+  const Eigen::Vector3d phi(sigma.roll_pitch_rad * rng.next(), sigma.roll_pitch_rad * rng.next(),
+                            sigma.yaw_rad * rng.next());
+  start.q_n_b = (quatFromRotationVector(-phi) * start.q_n_b).normalized();
+  start.C_n_b = start.q_n_b.toRotationMatrix();
+}
+
+// The start-of-run rest (5 s) is excluded from the consistency series: the filter is still learning
+// its noise figures there.
+constexpr double kRestSkip_s = 5.0;
 
 inline double horizontal(const NavState& a, const NavState& b) {
   const Eigen::Vector3d d = nedFromGeodetic(a.position(), b.position());
@@ -56,14 +85,25 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   so.laps = c.laps;
   so.duration_s = c.duration_s;
   const auto scenario = sim::makeScenario(c.scenario, so, error);
-  const auto model = sim::imuPreset(c.imu);
-  sim::Simulator simulator(*scenario, *model, c.seed);
-
+  auto model = sim::imuPreset(c.imu);
   PipelineOptions po;
-  po.initial = simulator.initialTruth().nav;
-  po.aiding = c.aiding;
-  po.record_for_smoothing = c.smooth;
   if (c.preset_noise) po.noise = sim::noiseFromModel(*model);
+  NavState start;
+  if (c.monte_carlo) {
+    po.initial_sigma = sim::initialUncertaintyFromModel(*model);
+    const double scale_sigma = po.noise.value_or(ImuNoise{}).gyro_scale_misalignment;
+    drawMonteCarloTruth(c.seed, scale_sigma, po.initial_sigma, *model, start);
+  }
+  sim::Simulator simulator(*scenario, *model, c.seed);
+  po.initial = simulator.initialTruth().nav;
+  if (c.monte_carlo) {
+    po.initial.q_n_b = (start.q_n_b * po.initial.q_n_b).normalized();
+    po.initial.C_n_b = po.initial.q_n_b.toRotationMatrix();
+  }
+  po.aiding = c.aiding;
+  po.aiding_options.covariance_interval_s = c.covariance_interval_s;
+  po.aiding_options.zupt_sigma_m_s = c.zupt_sigma;
+  po.record_for_smoothing = c.smooth;
   po.detector.kind = c.detector;
   Pipeline pipeline(po);
 
@@ -121,7 +161,14 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
     if (k > 0) r.path_length_m += horizontal(truths[k].nav, truths[k - 1].nav);
     const Eigen::Vector3d sg = outputs[k].sigma_pos_ned_m;
     if (std::isfinite(sg.x()) && sg.x() > 0 && sg.y() > 0) {
-      nees_sum += d.x() * d.x() / (sg.x() * sg.x()) + d.y() * d.y() / (sg.y() * sg.y());
+      const double nees = d.x() * d.x() / (sg.x() * sg.x()) + d.y() * d.y() / (sg.y() * sg.y());
+      nees_sum += nees;
+      r.mean_sigma_horizontal_m += std::hypot(sg.x(), sg.y()) / static_cast<double>(outputs.size());
+      const double yaw_err = wrapPi(eulerFromDcm(outputs[k].nav.C_n_b).yaw_rad - eulerFromDcm(truths[k].nav.C_n_b).yaw_rad);
+      if (truths[k].nav.time_s - truths.front().nav.time_s > kRestSkip_s) {
+        r.nees_horizontal.push_back(nees);
+        r.nees_yaw.push_back(yaw_err * yaw_err / (outputs[k].sigma_yaw_rad * outputs[k].sigma_yaw_rad));
+      }
     }
   }
   // Heading drift during stops: the change of (solution yaw - truth yaw) from the start to the end of
@@ -150,6 +197,38 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   const EulerAngles e = eulerFromDcm(last.nav.C_n_b), et = eulerFromDcm(truths.back().nav.C_n_b);
   r.final_yaw_error_deg = units::radToDeg(wrapPi(e.yaw_rad - et.yaw_rad));
   return r;
+}
+
+// Monte-Carlo consistency (Bar-Shalom, Li & Kirubarajan 2001, Sec. 5.4.2): at each time step the
+// NEES averaged over M runs, times M, is chi-square with M * dof degrees of freedom when the filter is
+// consistent, so the average lies in [chi2inv(0.025, M dof), chi2inv(0.975, M dof)] / M 95 % of the time.
+struct Consistency {
+  double lower = 0.0, upper = 0.0;  // the 95 % band of the average NEES
+  double mean = 0.0;                // time mean of the average NEES (dof when consistent)
+  double inside = 0.0;              // fraction of time steps whose average lies in the band
+  double below = 0.0, above = 0.0;  // fractions below (conservative) and above (over-confident)
+};
+
+inline Consistency consistency(const std::vector<std::vector<double>>& runs, double dof) {
+  Consistency c;
+  if (runs.empty()) return c;
+  const double m = static_cast<double>(runs.size());
+  c.lower = chiSquareQuantile(0.025, m * dof) / m;
+  c.upper = chiSquareQuantile(0.975, m * dof) / m;
+  std::size_t n = runs.front().size();
+  for (const auto& r : runs) n = std::min(n, r.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    double a = 0.0;
+    for (const auto& r : runs) a += r[k] / m;
+    c.mean += a / static_cast<double>(n);
+    c.inside += (a >= c.lower && a <= c.upper) ? 1.0 : 0.0;
+    c.below += a < c.lower ? 1.0 : 0.0;
+    c.above += a > c.upper ? 1.0 : 0.0;
+  }
+  c.inside /= static_cast<double>(std::max<std::size_t>(n, 1));
+  c.below /= static_cast<double>(std::max<std::size_t>(n, 1));
+  c.above /= static_cast<double>(std::max<std::size_t>(n, 1));
+  return c;
 }
 
 inline double median(std::vector<double> v) {
