@@ -25,7 +25,7 @@ const Run& hourRun() {
     Run r;
     std::string error;
     sd::sim::ScenarioOptions so;
-    so.laps = 48;
+    so.laps = 63;  // 58 s each: the hour is filled
     const auto scenario = sd::sim::makeScenario("rectangle", so, error);
     sd::sim::Simulator sim(*scenario, *sd::sim::imuPreset("imu300cc"), 1);
     const sd::sim::Vibration vibration(sd::sim::cartVibration(), 1);
