@@ -1,0 +1,100 @@
+// The filter's own contracts: the covariance stays symmetric positive definite through a run, the
+// gyro scale/misalignment states learn what the stops make observable, and heading is never corrected
+// by ZUPT or NHC (the held states).
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "tests/aiding/zupt_harness.hpp"
+
+using namespace sd;
+
+namespace {
+// Runs the rectangle with an otherwise ideal IMU whose gyros have the given K, and calls `check` with
+// the pipeline after every pushed sample.
+template <typename Check>
+void runRectangle(const Eigen::Matrix3d& k_true, AidingMode mode, int laps, Check check) {
+  std::string error;
+  sim::ScenarioOptions so;
+  so.laps = laps;
+  const auto scenario = sim::makeScenario("rectangle", so, error);
+  sim::ImuErrorModel model = *sim::imuPreset("imu300cc");
+  model.gyro.scale_factor = k_true.diagonal();
+  model.gyro.misalignment = k_true;
+  model.gyro.misalignment.diagonal().setZero();
+  sim::Simulator simulator(*scenario, model, 3);
+  PipelineOptions po;
+  po.initial = simulator.initialTruth().nav;
+  po.aiding = mode;
+  po.noise = sim::noiseFromModel(model);
+  po.noise->gyro_scale_misalignment = 0.01;
+  Pipeline pipeline(po);
+  sim::SimSample s;
+  while (simulator.next(s)) {
+    pipeline.push(s.imu);
+    check(pipeline);
+  }
+}
+}  // namespace
+
+TEST(ErrorStateFilter, CovarianceStaysSymmetricPositiveDefinite) {
+  Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
+  k(2, 2) = 0.008;
+  std::size_t n = 0;
+  double worst_asymmetry = 0.0, smallest_eigen = 1.0;
+  runRectangle(k, AidingMode::ZuptNhc, 2, [&](const Pipeline& p) {
+    if (++n % 500) return;
+    const ErrorCovariance& P = p.filter().covariance();
+    worst_asymmetry = std::max(worst_asymmetry, (P - P.transpose()).cwiseAbs().maxCoeff());
+    // Scale to unit diagonal so the eigenvalues compare states of different units.
+    const ErrorVector d = P.diagonal().cwiseSqrt().cwiseInverse();
+    const ErrorCovariance corr = d.asDiagonal() * P * d.asDiagonal();
+    smallest_eigen = std::min(smallest_eigen, Eigen::SelfAdjointEigenSolver<ErrorCovariance>(corr).eigenvalues()(0));
+  });
+  EXPECT_LT(worst_asymmetry, 1e-18);  // symmetrised every epoch (P entries are up to ~1)
+  EXPECT_GT(smallest_eigen, 0.0);
+}
+
+TEST(ErrorStateFilter, MisalignmentThatTurnsTiltIsEstimatedConsistently) {
+  // Gyro x and y seeing 0.5 % / -0.4 % of the z rate tilt the solution at every corner (0.45 deg per
+  // 90 deg); the stops after a corner show that tilt, partly confounded with the accelerometer biases,
+  // so K(0,2) and K(1,2) are weakly observable: over five laps their sigma falls from the 1 % prior to
+  // ~0.5-0.6 % and the estimate must stay within 3 sigma of the truth.
+  Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
+  k(0, 2) = 0.005;
+  k(1, 2) = -0.004;
+  Eigen::Matrix3d k_est;
+  double sigma_02 = 0.0, sigma_12 = 0.0;
+  runRectangle(k, AidingMode::ZuptNhc, 5, [&](const Pipeline& p) {
+    k_est = p.filter().gyroScale();
+    const ErrorCovariance& P = p.filter().covariance();
+    sigma_02 = std::sqrt(P(es::kGyroScale + 2, es::kGyroScale + 2));
+    sigma_12 = std::sqrt(P(es::kGyroScale + 5, es::kGyroScale + 5));
+  });
+  std::printf("K(0,2) %.4f (true 0.005, sigma %.4f), K(1,2) %.4f (true -0.004, sigma %.4f)\n", k_est(0, 2), sigma_02,
+              k_est(1, 2), sigma_12);
+  EXPECT_LT(sigma_02, 0.008);  // learnt something: below 0.8 x the 1 % prior
+  EXPECT_LT(sigma_12, 0.008);
+  EXPECT_NEAR(k_est(0, 2), 0.005, 3.0 * sigma_02);
+  EXPECT_NEAR(k_est(1, 2), -0.004, 3.0 * sigma_12);
+}
+
+TEST(ErrorStateFilter, HeadingSigmaGrowsWithTheTurnedAngle) {
+  // The z scale factor is unobservable without a heading reference: the heading sigma must grow by
+  // about prior x turned angle (1 % of 2 laps x 360 deg = 7.2 deg) and never shrink at a stop.
+  Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
+  double first = -1.0, last = 0.0, worst_drop = 0.0;
+  runRectangle(k, AidingMode::ZuptNhc, 2, [&](const Pipeline& p) {
+    const double s = p.current().sigma_yaw_rad;
+    if (!std::isfinite(s)) return;
+    if (first < 0.0) first = s;
+    worst_drop = std::max(worst_drop, last - s);
+    last = s;
+  });
+  const double grown_deg = units::radToDeg(std::sqrt(last * last - first * first));
+  std::printf("heading sigma %.2f -> %.2f deg (grown %.2f deg)\n", units::radToDeg(first), units::radToDeg(last), grown_deg);
+  EXPECT_GT(grown_deg, 0.8 * 7.2);
+  // ZARU may tighten heading through the z gyro bias: a little, not the collapse ZUPT/NHC would cause.
+  EXPECT_LT(units::radToDeg(worst_drop), 0.5);
+}
