@@ -2,11 +2,17 @@
 add_library(strapdown_ui STATIC
   annotation_model.cpp annotation_model.hpp
   attitude_indicator.cpp attitude_indicator.hpp
+  calibrate_panel.cpp calibrate_panel.hpp
+  calibration.cpp calibration.hpp
+  export_dialog.cpp export_dialog.hpp
   main_window.cpp main_window.hpp
+  main_window_actions.cpp main_window_calibrate.cpp main_window_live.cpp
   reprocess_worker.cpp reprocess_worker.hpp
+  run_export.cpp run_export.hpp
   screenshot.cpp screenshot.hpp
   session_model.cpp session_model.hpp
   settings_panel.cpp settings_panel.hpp
+  shortcuts.hpp
   source_panel.cpp source_panel.hpp
   sim_recording.cpp sim_recording.hpp
   theme.cpp theme.hpp

@@ -20,6 +20,7 @@
 #include <QProcess>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSpinBox>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -33,6 +34,7 @@
 #include "core/live/live_controller.hpp"
 #include "ui/annotation_model.hpp"
 #include "ui/attitude_indicator.hpp"
+#include "ui/calibrate_panel.hpp"
 #include "ui/plot/time_axis.hpp"
 #include "ui/plot/time_plot.hpp"
 #include "ui/plot/track_view.hpp"
@@ -67,6 +69,11 @@ MainWindow::MainWindow(bool persist, QWidget* parent)
   buildMenus();
   status_ = new QLabel(QStringLiteral("No file open (File > Open, Ctrl+O)"), this);
   statusBar()->addWidget(status_, 1);
+  frozen_chip_ = new QLabel(QStringLiteral("VIEW FROZEN (F)"), this);
+  frozen_chip_->setObjectName(QStringLiteral("FrozenChip"));
+  frozen_chip_->setStyleSheet(QStringLiteral("font-weight: bold; padding: 1px 8px; color: white; background: #7a4fc0;"));
+  frozen_chip_->hide();
+  statusBar()->addPermanentWidget(frozen_chip_);
   statusBar()->addPermanentWidget(state_chip_);
 
   debounce_ = new QTimer(this);
@@ -77,7 +84,8 @@ MainWindow::MainWindow(bool persist, QWidget* parent)
   frame_ = new QTimer(this);
   frame_->setInterval(kFrame_ms);
   connect(frame_, &QTimer::timeout, this, [this] {
-    if (dirty_ || drawn_revision_ != session_->revision()) refreshPlots();
+    // Frozen: new data does not redraw; zoom and pan (dirty_) still do, within the frozen extent.
+    if (dirty_ || (!frozen_ && drawn_revision_ != session_->revision())) refreshPlots();
   });
   frame_->start();
   connect(axis_, &TimeAxis::rangeChanged, this, [this] { dirty_ = true; });
@@ -87,11 +95,14 @@ MainWindow::MainWindow(bool persist, QWidget* parent)
   connect(annotations_, &QAbstractItemModel::modelReset, this, [this] { dirty_ = true; });
 
   connect(reprocessor_, &Reprocessor::loaded, this, &MainWindow::onLoaded);
+  connect(reprocessor_, &Reprocessor::samplesLoaded, this, [this](SamplesPtr samples) { file_samples_ = std::move(samples); });
   connect(reprocessor_, &Reprocessor::finished, this, [this](quint64 job) {
-    file_start_s_ = session_->startTime();
-    file_end_s_ = session_->endTime();
-    source_panel_->setReplaySpan(file_start_s_, file_end_s_);
-    source_panel_->setReplayPosition(file_end_s_);
+    if (job == file_job_) {
+      file_start_s_ = session_->startTime();
+      file_end_s_ = session_->endTime();
+      source_panel_->setReplaySpan(file_start_s_, file_end_s_);
+      source_panel_->setReplayPosition(file_end_s_);
+    }
     run_state_ = QStringLiteral("processed");
     refreshPlots();
     updateStatus();
@@ -99,8 +110,7 @@ MainWindow::MainWindow(bool persist, QWidget* parent)
   });
   connect(reprocessor_, &Reprocessor::failed, this, [this](quint64, QString error) {
     run_state_ = QStringLiteral("failed");
-    problems_->addItem(error);
-    statusBar()->showMessage(error, 10000);
+    reportError(error);
     updateStatus();
     Q_EMIT runFailed(error);
   });
@@ -111,6 +121,7 @@ MainWindow::MainWindow(bool persist, QWidget* parent)
     restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(s.value(QStringLiteral("window/state")).toByteArray());
     panel_->restore(s);
+    calibrate_->samplesBox()->setValue(s.value(QStringLiteral("calibrate/samples"), 1000).toInt());
     setDark(s.value(QStringLiteral("window/dark"), false).toBool());
   } else {
     setDark(false);
@@ -242,284 +253,15 @@ void MainWindow::buildDocks() {
   notes->raise();
   resizeDocks({settings, notes}, {620, 260}, Qt::Vertical);
   buildSourceDock();
-}
-
-void MainWindow::buildSourceDock() {
-  source_panel_ = new SourcePanel;
-  auto* dock = new QDockWidget(QStringLiteral("Source"), this);
-  dock->setObjectName(QStringLiteral("SourceDock"));
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(source_panel_);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  dock->setWidget(scroll);
-  dock->setMinimumWidth(290);
-  // Tabbed with Settings (raised by default, so the recorded-file layout is unchanged); the state
-  // itself is always visible in the status bar.
-  auto* settings = findChild<QDockWidget*>(QStringLiteral("SettingsDock"));
-  addDockWidget(Qt::LeftDockWidgetArea, dock);
-  tabifyDockWidget(settings, dock);
+  buildCalibrateDock();
   settings->raise();
-  state_chip_ = new QLabel;
-  state_chip_->setObjectName(QStringLiteral("StateChip"));
-  connect(source_panel_, &SourcePanel::stateShown, state_chip_, [this](const QString& text, const QString& style) {
-    state_chip_->setText(text);
-    state_chip_->setStyleSheet(style);
-  });
-  source_panel_->setState(live::LinkState::Idle);
-  connect(source_panel_, &SourcePanel::connectRequested, this, &MainWindow::connectSerial);
-  connect(source_panel_, &SourcePanel::disconnectRequested, this, &MainWindow::stopLive);
-  connect(source_panel_, &SourcePanel::emulatorRequested, this, [this] {
-    QString error;
-    if (!startEmulator(error)) {
-      problems_->addItem(error);
-      statusBar()->showMessage(error, 10000);
-    }
-  });
-  connect(source_panel_, &SourcePanel::playRequested, this, &MainWindow::playReplay);
-  connect(source_panel_, &SourcePanel::pauseRequested, this, &MainWindow::pauseReplay);
-  connect(source_panel_, &SourcePanel::speedChanged, this, &MainWindow::setReplaySpeed);
-  connect(source_panel_, &SourcePanel::seekRequested, this, &MainWindow::seekReplay);
-  connect(live_, &live::LiveController::batchReady, this, &MainWindow::onLiveBatch);
-  connect(live_, &live::LiveController::sessionError, this, [this](const QString& error) {
-    problems_->addItem(error);
-    statusBar()->showMessage(error, 10000);
-  });
-}
-
-void MainWindow::startLive(const live::SessionRequest& request, Source mode) {
-  reprocessor_->cancel();  // one source at a time: the offline re-run's output is dropped from now on
-  source_mode_ = mode;
-  replay_finished_ = false;
-  live_->start(request);
-  source_panel_->setState(mode == Source::Serial ? live::LinkState::Connecting : live::LinkState::Replaying);
-  run_state_ = mode == Source::Serial ? QStringLiteral("live") : QStringLiteral("replay");
-  updateStatus();
-}
-
-void MainWindow::connectSerial() {
-  const auto options = panel_->options();
-  if (!options) {
-    statusBar()->showMessage(QStringLiteral("fix the settings before connecting"), 5000);
-    return;
-  }
-  live::SessionRequest r;
-  r.kind = live::SessionRequest::Kind::Serial;
-  r.serial = source_panel_->serial();
-  if (r.serial.port.isEmpty()) {
-    statusBar()->showMessage(QStringLiteral("no serial port: pick one or type its path"), 5000);
-    return;
-  }
-  r.pipeline = *options;
-  last_options_ = options;
-  // A fresh run folder per connection, named by the local start time.
-  last_run_dir_ = QDir(runs_root_).filePath(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
-  QDir().mkpath(runs_root_);
-  r.record_dir = last_run_dir_.toStdString();
-  live_source_ = r.serial.port;
-  startLive(r, Source::Serial);
-}
-
-void MainWindow::stopLive() {
-  if (source_mode_ == Source::Offline) return;
-  live_->stop();
-  source_mode_ = Source::Offline;
-  // The emulator serves only this window: end it once the worker has sent G and closed the port.
-  if (emulator_) {
-    QTimer::singleShot(300, this, [this, p = emulator_] {
-      if (emulator_ == p && source_mode_ == Source::Offline) stopEmulator();
-    });
-  }
-  run_state_ = QStringLiteral("stopped");
-  updateStatus();
-}
-
-QString MainWindow::cliPath() const {
-  if (!cli_path_.isEmpty()) return cli_path_;
-  return QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("strapdown"));
-}
-
-bool MainWindow::startEmulator(QString& error) {
-  stopEmulator();
-  QString input = path_;
-  if (input.isEmpty()) {
-    // The bundled demo run: installed next to the binaries' share folder, or in the source tree.
-    for (const QString& c : {QCoreApplication::applicationDirPath() + QStringLiteral("/../share/strapdown/demo"),
-                             QStringLiteral(STRAPDOWN_DEMO_DIR)}) {
-      const QString f = c + QStringLiteral("/cart_rectangle_gyroview.txt");
-      if (QFileInfo::exists(f)) {
-        input = f;
-        break;
-      }
-    }
-  }
-  if (input.isEmpty()) {
-    error = QStringLiteral("emulator: no file open and the demo run was not found");
-    return false;
-  }
-  const QString cli = cliPath();
-  if (!QFileInfo(cli).isExecutable()) {
-    error = QStringLiteral("emulator: %1 not found or not executable").arg(cli);
-    return false;
-  }
-  emulator_ = new QProcess(this);
-  emulator_->setProcessChannelMode(QProcess::SeparateChannels);
-  connect(emulator_, &QProcess::readyReadStandardOutput, this, [this, p = emulator_] {
-    if (!p->canReadLine() || p->property("connected").toBool()) return;
-    const QString device = QString::fromLocal8Bit(p->readLine()).trimmed();
-    p->setProperty("connected", true);
-    source_panel_->pathEdit()->setText(device);
-    statusBar()->showMessage(QStringLiteral("emulator on %1").arg(device), 5000);
-    connectSerial();
-  });
-  connect(emulator_, &QProcess::finished, this, [this, p = emulator_](int code, QProcess::ExitStatus) {
-    if (p != emulator_) return;
-    const QString err = QString::fromLocal8Bit(p->readAllStandardError()).trimmed();
-    if (code != 0 && !err.isEmpty()) {
-      problems_->addItem(err);
-      statusBar()->showMessage(err, 10000);
-    }
-  });
-  emulator_->start(cli, {QStringLiteral("emulate"), QStringLiteral("--input"), input, QStringLiteral("--loop"),
-                         QStringLiteral("--baud"), QString::number(source_panel_->serial().baud)});
-  if (!emulator_->waitForStarted(3000)) {
-    error = QStringLiteral("emulator: ") + emulator_->errorString();
-    stopEmulator();
-    return false;
-  }
-  return true;
-}
-
-bool MainWindow::emulatorRunning() const { return emulator_ && emulator_->state() != QProcess::NotRunning; }
-
-void MainWindow::stopEmulator() {
-  if (!emulator_) return;
-  QProcess* p = emulator_;
-  emulator_ = nullptr;
-  if (p->state() != QProcess::NotRunning) {
-    p->terminate();  // SIGTERM: the emulator removes its link and exits
-    if (!p->waitForFinished(2000)) {
-      p->kill();
-      p->waitForFinished(1000);
-    }
-  }
-  p->deleteLater();
-}
-
-void MainWindow::playReplay() {
-  if (source_mode_ == Source::Replay && !replay_finished_) {
-    live_->resume();
-    return;
-  }
-  if (path_.isEmpty()) {
-    statusBar()->showMessage(QStringLiteral("open a recording to replay it"), 5000);
-    return;
-  }
-  const auto options = panel_->options();
-  if (!options) return;
-  last_options_ = options;
-  live::SessionRequest r;
-  r.kind = live::SessionRequest::Kind::Replay;
-  r.path = path_.toStdString();
-  r.speed = source_panel_->speed();
-  r.pipeline = *options;
-  live_source_ = QFileInfo(path_).fileName();
-  startLive(r, Source::Replay);
-}
-
-void MainWindow::pauseReplay() {
-  if (source_mode_ == Source::Replay) live_->pause();
-}
-
-void MainWindow::setReplaySpeed(double speed) {
-  if (source_mode_ == Source::Replay) live_->setSpeed(speed);
-}
-
-void MainWindow::seekReplay(double t_s) {
-  if (source_mode_ != Source::Replay) {
-    if (path_.isEmpty()) return;
-    playReplay();
-    if (source_mode_ != Source::Replay) return;
-  }
-  replay_finished_ = false;
-  live_->seek(t_s);
-}
-
-void MainWindow::onLiveBatch(const live::LiveBatchPtr& b) {
-  const quint64 job = kLiveJobBase + b->job_id;
-  if (b->sequence == 0 && source_mode_ != Source::Offline) {
-    RunInfo info;
-    info.source = live_source_;
-    info.origin = last_options_ ? last_options_->initial.position() : Geodetic{};
-    info.aided = last_options_ && last_options_->aiding != AidingMode::None;
-    info.rate_hz = b->health.nominal_rate_hz;
-    session_->beginRun(job, info);
-    cursor_set_ = false;
-  }
-  SessionBatch sb;
-  sb.outputs = b->outputs;  // may lag their samples (look-ahead): the model keys them by nav.time_s
-  sb.rates.reserve(b->samples.size());
-  for (const ImuSample& s : b->samples) {
-    const auto r = sampleRates(s);
-    sb.rates.push_back({s.time_s, r.head<3>(), r.tail<3>()});
-  }
-  session_->append(job, sb);
-  if (session_->job() != job) return;  // a stopped session's tail after another source took over
-  last_health_ = b->health;
-  source_panel_->setHealth(b->health);
-  source_panel_->setState(b->health.state);
-  if (source_mode_ == Source::Replay) {
-    if (!b->samples.empty() && file_end_s_ <= file_start_s_) file_start_s_ = b->samples.front().time_s;
-    file_end_s_ = std::max(file_end_s_, b->health.device_time_s);
-    source_panel_->setReplaySpan(file_start_s_, file_end_s_);
-    source_panel_->setReplayPosition(b->health.device_time_s);
-  }
-  updateStatus();
-  if (b->final) {
-    session_->endRun(job);
-    if (source_mode_ == Source::Replay) replay_finished_ = true;
-    else source_mode_ = Source::Offline;
-    run_state_ = QStringLiteral("finished");
-    updateStatus();
-  }
-}
-
-void MainWindow::buildMenus() {
-  auto* file = menuBar()->addMenu(QStringLiteral("&File"));
-  file->addAction(QStringLiteral("&Open recording..."), QKeySequence::Open, this, &MainWindow::chooseFile);
-  file->addAction(QStringLiteral("&Export annotations (JSON)..."), QKeySequence(Qt::CTRL | Qt::Key_E), this,
-                  &MainWindow::chooseExport);
-  file->addSeparator();
-  file->addAction(QStringLiteral("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-
-  auto* view = menuBar()->addMenu(QStringLiteral("&View"));
-  view->addAction(QStringLiteral("Show &all"), QKeySequence(Qt::Key_Home), axis_, &TimeAxis::showAll);
-  view->addAction(QStringLiteral("Zoom &in"), QKeySequence(Qt::Key_Plus), this,
-                  [this] { axis_->zoom(0.5, 0.5 * (axis_->start() + axis_->end())); });
-  view->addAction(QStringLiteral("Zoom &out"), QKeySequence(Qt::Key_Minus), this,
-                  [this] { axis_->zoom(2.0, 0.5 * (axis_->start() + axis_->end())); });
-  view->addAction(QStringLiteral("Hide &crosshair"), QKeySequence(Qt::Key_Escape), this, &MainWindow::clearCursor);
-  auto* dark = view->addAction(QStringLiteral("&Dark theme"));
-  dark->setCheckable(true);
-  dark->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
-  connect(dark, &QAction::toggled, this, &MainWindow::setDark);
-  connect(this, &MainWindow::runFinished, dark, [this, dark] { dark->setChecked(dark_); });
-
-  auto* note = menuBar()->addMenu(QStringLiteral("&Annotate"));
-  note->addAction(QStringLiteral("Add &marker"), QKeySequence(Qt::Key_M), this, &MainWindow::addMarker);
-  note->addAction(QStringLiteral("Start/end &range"), QKeySequence(Qt::Key_R), this, &MainWindow::toggleRange);
-  note->addAction(QStringLiteral("&Delete selected"), QKeySequence::Delete, this, [this] {
-    const auto rows = annotation_view_->selectionModel()->selectedRows();
-    for (auto it = rows.rbegin(); it != rows.rend(); ++it) annotations_->remove(it->row());
-  });
-
-  auto* help = menuBar()->addMenu(QStringLiteral("&Help"));
-  help->addAction(QStringLiteral("&Keyboard shortcuts"), QKeySequence::HelpContents, this, &MainWindow::showShortcuts);
 }
 
 void MainWindow::openFile(const QString& path) {
   stopLive();
+  follow_job_ = 0;
   if (path != path_) {
+    file_samples_.reset();
     file_start_s_ = file_end_s_ = 0.0;
     source_panel_->setReplayAvailable(true);
     annotations_->clear();
@@ -536,19 +278,21 @@ QString MainWindow::lastFile() const { return QSettings().value(QStringLiteral("
 
 void MainWindow::rerun() {
   debounce_->stop();
-  if (path_.isEmpty()) return;
   if (source_mode_ != Source::Offline) {
-    statusBar()->showMessage(QStringLiteral("settings apply to the next connect or replay"), 5000);
+    if (const auto options = panel_->options()) rerunLive(*options);
     return;
   }
+  if (path_.isEmpty()) return;
   const auto options = panel_->options();
   if (!options) return;
   last_options_ = options;
+  follow_job_ = 0;
+  live_samples_shown_ = false;
   RunRequest r;
   r.path = path_;
   r.options = *options;
   r.limit_s = limit_s_;
-  reprocessor_->submit(r);
+  file_job_ = reprocessor_->submit(r);
   run_state_ = QStringLiteral("processing...");
   updateStatus();
 }
@@ -594,16 +338,46 @@ void MainWindow::updateStatus() {
 }
 
 void MainWindow::refreshPlots() {
-  axis_->blockSignals(true);  // setExtent of a full view moves the range; we redraw right here anyway
-  axis_->setExtent(session_->startTime(), session_->endTime());
-  axis_->blockSignals(false);
+  if (!frozen_) {
+    axis_->blockSignals(true);  // setExtent of a full view moves the range; we redraw right here anyway
+    axis_->setExtent(session_->startTime(), session_->endTime());
+    axis_->blockSignals(false);
+  }
   for (TimePlot* p : plots_) p->refresh();
   // The track shows the whole run whatever the time axis shows: redraw it only for new data.
-  if (drawn_revision_ != session_->revision()) track_->refresh();
+  if (!frozen_ && drawn_revision_ != session_->revision()) track_->refresh();
   onCursor(cursor_t_);
   if (!cursor_set_) clearCursor();
-  drawn_revision_ = session_->revision();
+  if (!frozen_) drawn_revision_ = session_->revision();
   dirty_ = false;
+}
+
+void MainWindow::setFrozen(bool frozen) {
+  if (frozen == frozen_) return;
+  frozen_ = frozen;
+  frozen_chip_->setVisible(frozen);
+  if (freeze_action_ && freeze_action_->isChecked() != frozen) freeze_action_->setChecked(frozen);
+  statusBar()->showMessage(frozen ? QStringLiteral("view frozen: data keeps arriving%1; F resumes")
+                                        .arg(source_mode_ == Source::Serial ? QStringLiteral(" and being recorded")
+                                                                            : QString())
+                                  : QStringLiteral("view follows the data again"),
+                           4000);
+  dirty_ = true;
+  if (!frozen) refreshPlots();  // catch up at once
+}
+
+const std::vector<ImuSample>& MainWindow::sessionSamples() const {
+  static const std::vector<ImuSample> none;
+  if (live_samples_shown_) return live_samples_;
+  return file_samples_ ? *file_samples_ : none;
+}
+
+void MainWindow::reportError(const QString& message) {
+  if (message.isEmpty()) return;
+  statusBar()->showMessage(message, 10000);
+  if (reported_.contains(message)) return;  // once in the log; the status bar shows the latest
+  reported_.insert(message);
+  problems_->addItem(message);
 }
 
 void MainWindow::onCursor(double t_s) {
@@ -612,7 +386,8 @@ void MainWindow::onCursor(double t_s) {
   track_->setCursorTime(t_s, cursor_set_);
   const History& nav = session_->nav();
   if (nav.empty()) return;
-  const std::size_t i = cursor_set_ ? nav.nearest(t_s) : nav.size() - 1;
+  const std::size_t last = frozen_ ? nav.nearest(axis_->end()) : nav.size() - 1;  // frozen: the view's end
+  const std::size_t i = cursor_set_ ? nav.nearest(t_s) : last;
   horizon_->setAttitude(nav.channel(SessionModel::kRoll)[i], nav.channel(SessionModel::kPitch)[i],
                         nav.channel(SessionModel::kYaw)[i]);
 }
@@ -623,65 +398,9 @@ void MainWindow::clearCursor() {
   track_->setCursorTime(cursor_t_, false);
   const History& nav = session_->nav();
   if (nav.empty()) return;
-  const std::size_t i = nav.size() - 1;
+  const std::size_t i = frozen_ ? nav.nearest(axis_->end()) : nav.size() - 1;
   horizon_->setAttitude(nav.channel(SessionModel::kRoll)[i], nav.channel(SessionModel::kPitch)[i],
                         nav.channel(SessionModel::kYaw)[i]);
-}
-
-double MainWindow::markTime() const { return cursor_set_ ? cursor_t_ : session_->endTime(); }
-
-void MainWindow::addMarker() {
-  const double t = markTime();
-  const int row = annotations_->add({t, t, QStringLiteral("marker %1").arg(annotations_->rowCount() + 1),
-                                     QStringLiteral("note")});
-  annotation_view_->selectRow(row);
-  statusBar()->showMessage(QStringLiteral("marker at %1 s").arg(t, 0, 'f', 3), 3000);
-}
-
-void MainWindow::toggleRange() {
-  const double t = markTime();
-  if (!range_start_) {
-    range_start_ = t;
-    statusBar()->showMessage(QStringLiteral("range started at %1 s: press R again to end it").arg(t, 0, 'f', 3));
-    return;
-  }
-  const double a = std::min(*range_start_, t), b = std::max(*range_start_, t);
-  range_start_.reset();
-  const int row = annotations_->add({a, b, QStringLiteral("range %1").arg(annotations_->rowCount() + 1),
-                                     QStringLiteral("note")});
-  annotation_view_->selectRow(row);
-  statusBar()->showMessage(QStringLiteral("range %1 .. %2 s").arg(a, 0, 'f', 3).arg(b, 0, 'f', 3), 3000);
-}
-
-bool MainWindow::exportAnnotations(const QString& path, QString& error) const {
-  QFile f(path);
-  if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-    error = path + QStringLiteral(": ") + f.errorString();
-    return false;
-  }
-  QJsonDocument doc = annotations_->toJson();
-  QJsonObject root = doc.object();
-  root[QStringLiteral("source")] = path_;
-  f.write(QJsonDocument(root).toJson());
-  if (!f.flush()) {
-    error = path + QStringLiteral(": ") + f.errorString();
-    return false;
-  }
-  return true;
-}
-
-void MainWindow::chooseFile() {
-  const QString p = QFileDialog::getOpenFileName(this, QStringLiteral("Open recording"), QFileInfo(path_).path(),
-                                                 QStringLiteral("IMU files (*.txt *.csv *.bin *.log);;All files (*)"));
-  if (!p.isEmpty()) openFile(p);
-}
-
-void MainWindow::chooseExport() {
-  const QString p = QFileDialog::getSaveFileName(this, QStringLiteral("Export annotations"), QString(),
-                                                 QStringLiteral("JSON (*.json)"));
-  if (p.isEmpty()) return;
-  QString error;
-  if (!exportAnnotations(p, error)) QMessageBox::warning(this, QStringLiteral("Export failed"), error);
 }
 
 void MainWindow::setDark(bool dark) {
@@ -693,25 +412,6 @@ void MainWindow::setDark(bool dark) {
   dirty_ = true;
 }
 
-void MainWindow::showShortcuts() {
-  QMessageBox::information(
-      this, QStringLiteral("Keyboard shortcuts"),
-      QStringLiteral("<table cellspacing=6>"
-                     "<tr><td><b>Ctrl+O</b></td><td>open a recording</td></tr>"
-                     "<tr><td><b>M</b></td><td>marker at the crosshair (or the end of data)</td></tr>"
-                     "<tr><td><b>R</b></td><td>start / end a range</td></tr>"
-                     "<tr><td><b>Del</b></td><td>delete the selected annotations</td></tr>"
-                     "<tr><td><b>Ctrl+E</b></td><td>export annotations as JSON</td></tr>"
-                     "<tr><td><b>Home</b></td><td>show the whole run</td></tr>"
-                     "<tr><td><b>+ / -</b></td><td>zoom time in / out</td></tr>"
-                     "<tr><td><b>Esc</b></td><td>hide the crosshair</td></tr>"
-                     "<tr><td><b>Ctrl+T</b></td><td>dark / light theme</td></tr>"
-                     "<tr><td><b>F1</b></td><td>this list</td></tr>"
-                     "<tr><td><b>wheel</b></td><td>zoom time about the cursor</td></tr>"
-                     "<tr><td><b>drag</b></td><td>pan; right drag or Shift+drag: zoom to band</td></tr>"
-                     "<tr><td><b>double click</b></td><td>show the whole run</td></tr></table>"));
-}
-
 void MainWindow::closeEvent(QCloseEvent* e) {
   if (persist_) {
     QSettings s;
@@ -719,6 +419,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     s.setValue(QStringLiteral("window/state"), saveState());
     s.setValue(QStringLiteral("window/dark"), dark_);
     panel_->save(s);
+    s.setValue(QStringLiteral("calibrate/samples"), calibrate_->samplesBox()->value());
   }
   QMainWindow::closeEvent(e);
 }

@@ -7,14 +7,24 @@
 // paced replay of the open file. One source at a time: starting live cancels the offline re-run and
 // opening a file (or a re-run) stops the live session; live job ids live above kLiveJobBase, so the
 // model can never mix the two.
+//
+// The class is split by job: main_window.cpp (layout, plots, offline runs, status), main_window_live.cpp
+// (the live-session controller: serial, emulator, replay, live re-run on a settings change),
+// main_window_actions.cpp (menus, keys, annotations, freeze, export, help), main_window_calibrate.cpp
+// (the Calibrate dock and the Level / Gyrocompass buttons).
 
 #include <QList>
 #include <QMainWindow>
+#include <QSet>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "core/live/live_types.hpp"
 #include "core/pipeline/pipeline.hpp"
+#include "ui/run_export.hpp"
 
+class QAction;
 class QLabel;
 class QListWidget;
 class QProcess;
@@ -29,6 +39,8 @@ namespace sd::ui {
 
 class AnnotationModel;
 class AttitudeIndicator;
+class CalibratePanel;
+class ExportDialog;
 class Reprocessor;
 class SessionModel;
 class SettingsPanel;
@@ -101,9 +113,46 @@ class MainWindow : public QMainWindow {
   // Redraws every plot now (the frame timer does it when something changed).
   void refreshPlots();
 
+  // Freeze view (F): the plots, track and horizon stop where they are while data keeps arriving (and
+  // being recorded); unfreezing catches up.
+  void setFrozen(bool frozen);
+  bool frozen() const { return frozen_; }
+  bool replayFinished() const { return source_mode_ == Source::Replay && replay_finished_; }
+
+  // The session's input samples: the loaded recording, or what a serial session received so far.
+  const std::vector<ImuSample>& sessionSamples() const;
+
+  // Calibrate dock (main_window_calibrate.cpp).
+  CalibratePanel* calibratePanel() const { return calibrate_; }
+  void showCalibrateDock();
+  void startCapture();
+  void applyCapture();
+  bool saveCapture(const QString& path, QString& error);
+  bool loadCapture(const QString& path, QString& error);
+  // The folder a capture is saved to by default: the live run folder, else the recording's folder.
+  QString defaultCapturePath() const;
+  // Level / Gyrocompass on the capture window (when one was captured) or the still start (the
+  // pipeline's rest_capture_s): fill roll, pitch (and yaw when gyrocompassing is feasible) and show
+  // the verdict under the fields. False when there are no samples.
+  bool alignFromStill(bool gyrocompass);
+
+  // File > Export (main_window_actions.cpp): the whole run or [from_s, to_s] through exportRun on a
+  // worker thread; runExported() reports the end.
+  void exportRunAsync(const RunExportRequest& request);
+  RunExportRequest exportRequest(bool visible_only, const QString& csv_path, bool with_json) const;
+  ExportDialog* makeExportDialog();
+  // Carries out an accepted dialog (PDF through the registered exporter).
+  void exportFromDialog(const ExportDialog& dialog);
+  // The report room's writer (wired at merge); the dialog offers PDF only when one is set.
+  void setPdfExporter(PdfExporter exporter) { pdf_exporter_ = std::move(exporter); }
+
+  // An error reported once: the log (Input problems) and the status bar; repeats are counted, not shown.
+  void reportError(const QString& message);
+
  Q_SIGNALS:
   void runFinished(quint64 job);
   void runFailed(QString error);
+  void runExported(bool ok, QString message);
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -120,8 +169,13 @@ class MainWindow : public QMainWindow {
   void chooseFile();
   void chooseExport();
   void buildSourceDock();
+  void buildCalibrateDock();
   void startLive(const live::SessionRequest& request, Source mode);
   void onLiveBatch(const live::LiveBatchPtr& batch);
+  // A settings change during a live session: serial re-runs its samples so far and follows;
+  // replay restarts at its position (main_window_live.cpp).
+  void rerunLive(const PipelineOptions& options);
+  void feedCapture(const ImuSample* first, std::size_t count);
   void stopEmulator();
   QString cliPath() const;
 
@@ -162,6 +216,20 @@ class MainWindow : public QMainWindow {
   QString cli_path_;
   double file_start_s_ = 0.0, file_end_s_ = 0.0;
   live::LiveHealth last_health_;
+
+  // Samples: the loaded file (shared with the worker) and a serial session's so far.
+  std::shared_ptr<const std::vector<ImuSample>> file_samples_;
+  std::vector<ImuSample> live_samples_;
+  bool live_samples_shown_ = false;  // the model shows a serial session (live or its re-run)
+  quint64 follow_job_ = 0;  // the Reprocessor job re-running a serial session (0: none)
+  quint64 file_job_ = 0;    // the Reprocessor job of the last file run
+
+  CalibratePanel* calibrate_ = nullptr;
+  bool frozen_ = false;
+  QLabel* frozen_chip_ = nullptr;
+  PdfExporter pdf_exporter_;
+  QSet<QString> reported_;
+  QAction* freeze_action_ = nullptr;
 };
 
 }  // namespace sd::ui

@@ -13,7 +13,7 @@ namespace sd::ui {
 struct LoadedFile {
   QString path;
   QDateTime modified;
-  std::vector<ImuSample> samples;
+  std::shared_ptr<std::vector<ImuSample>> samples = std::make_shared<std::vector<ImuSample>>();
   quint64 rejected = 0;
   double rate_hz = 0.0;
 };
@@ -34,17 +34,17 @@ std::shared_ptr<const LoadedFile> load(const QString& path, QStringList& problem
   f->path = path;
   f->modified = QFileInfo(path).lastModified();
   ImuSample s;
-  while (reader->next(s)) f->samples.push_back(s);
+  while (reader->next(s)) f->samples->push_back(s);
   for (const auto& p : reader->problems().kept()) problems << QString::fromStdString(p.message());
   f->rejected = reader->problems().count();
   if (f->rejected > static_cast<quint64>(problems.size()))
     problems << QStringLiteral("... %1 problems in all").arg(f->rejected);
-  if (reader->stoppedOnError() || f->samples.empty()) {
+  if (reader->stoppedOnError() || f->samples->empty()) {
     error = problems.isEmpty() ? path + QStringLiteral(": no samples") : problems.front();
     return nullptr;
   }
-  const double span = f->samples.back().time_s - f->samples.front().time_s;
-  if (span > 0.0) f->rate_hz = static_cast<double>(f->samples.size() - 1) / span;
+  const double span = f->samples->back().time_s - f->samples->front().time_s;
+  if (span > 0.0) f->rate_hz = static_cast<double>(f->samples->size() - 1) / span;
   return f;
 }
 }  // namespace
@@ -52,29 +52,39 @@ std::shared_ptr<const LoadedFile> load(const QString& path, QStringList& problem
 ReprocessWorker::~ReprocessWorker() = default;
 
 void ReprocessWorker::run(quint64 job, const RunRequest& request) {
+  follow_.reset();
   if (superseded(job)) return;
   QStringList problems;
-  if (!file_ || file_->path != request.path || file_->modified != QFileInfo(request.path).lastModified()) {
-    QString error;
-    file_ = load(request.path, problems, error);
-    if (!file_) {
-      Q_EMIT failed(job, error);
-      return;
+  SamplesPtr shared = request.samples;
+  if (!shared) {
+    if (!file_ || file_->path != request.path || file_->modified != QFileInfo(request.path).lastModified()) {
+      QString error;
+      file_ = load(request.path, problems, error);
+      if (!file_) {
+        Q_EMIT failed(job, error);
+        return;
+      }
     }
+    shared = file_->samples;
+  } else if (shared->empty() && !request.follow) {
+    Q_EMIT failed(job, request.path + QStringLiteral(": no samples yet"));
+    return;
   }
-  const std::vector<ImuSample>& samples = file_->samples;
+  const std::vector<ImuSample>& samples = *shared;
   PipelineOptions options = request.options;
-  options.initial.time_s = samples.front().time_s - samples.front().dt_s;
+  if (!samples.empty()) options.initial.time_s = samples.front().time_s - samples.front().dt_s;
   RunInfo info;
   info.source = request.path;
   info.origin = options.initial.position();
   info.aided = options.aiding != AidingMode::None;
-  info.rate_hz = file_->rate_hz;
+  info.rate_hz = request.samples ? 0.0 : file_->rate_hz;
   info.samples = samples.size();
-  info.rejected = file_->rejected;
+  info.rejected = request.samples ? 0 : file_->rejected;
   Q_EMIT started(job, info, problems);
+  if (!request.samples) Q_EMIT samplesLoaded(job, shared);
 
-  Pipeline pipeline(options);
+  auto owned = std::make_unique<Pipeline>(options);
+  Pipeline& pipeline = *owned;
   auto b = std::make_shared<SessionBatch>();
   b->outputs.push_back(pipeline.current());
   QElapsedTimer since_emit;
@@ -95,7 +105,34 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
       }
     }
   }
+  if (request.follow) {
+    Q_EMIT batch(job, std::move(b));
+    follow_ = std::move(owned);
+    follow_job_ = job;
+    return;
+  }
   for (const PipelineOutput& o : pipeline.finish()) b->outputs.push_back(o);
+  Q_EMIT batch(job, std::move(b));
+  Q_EMIT finished(job);
+}
+
+void ReprocessWorker::feed(quint64 job, const live::LiveBatchPtr& live) {
+  if (!follow_ || follow_job_ != job || superseded(job)) return;
+  auto b = std::make_shared<SessionBatch>();
+  for (const ImuSample& s : live->samples) {
+    for (const PipelineOutput& o : follow_->push(s)) b->outputs.push_back(o);
+    const auto r = sampleRates(s);
+    b->rates.push_back({s.time_s, r.head<3>(), r.tail<3>()});
+  }
+  Q_EMIT batch(job, std::move(b));
+}
+
+void ReprocessWorker::endFollow(quint64 job) {
+  if (!follow_ || follow_job_ != job) return;
+  auto b = std::make_shared<SessionBatch>();
+  for (const PipelineOutput& o : follow_->finish()) b->outputs.push_back(o);
+  follow_.reset();
+  if (superseded(job)) return;
   Q_EMIT batch(job, std::move(b));
   Q_EMIT finished(job);
 }
@@ -103,6 +140,7 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
 Reprocessor::Reprocessor(SessionModel* model, QObject* parent) : QObject(parent), model_(model) {
   qRegisterMetaType<sd::ui::RunInfo>();
   qRegisterMetaType<std::shared_ptr<const sd::ui::SessionBatch>>();
+  qRegisterMetaType<sd::ui::SamplesPtr>();
   worker_ = new ReprocessWorker(latest_);
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -111,6 +149,9 @@ Reprocessor::Reprocessor(SessionModel* model, QObject* parent) : QObject(parent)
     if (job != latest()) return;
     model_->beginRun(job, info);
     Q_EMIT loaded(info, problems);
+  });
+  connect(worker_, &ReprocessWorker::samplesLoaded, this, [this](quint64 job, SamplesPtr samples) {
+    if (job == latest()) Q_EMIT samplesLoaded(std::move(samples));
   });
   connect(worker_, &ReprocessWorker::batch, this, [this](quint64 job, std::shared_ptr<const SessionBatch> b) {
     if (job == latest()) model_->append(job, *b);
@@ -128,6 +169,14 @@ Reprocessor::Reprocessor(SessionModel* model, QObject* parent) : QObject(parent)
   });
   thread_.setObjectName(QStringLiteral("reprocess"));
   thread_.start();
+}
+
+void Reprocessor::feed(quint64 job, const live::LiveBatchPtr& batch) {
+  QMetaObject::invokeMethod(worker_, [w = worker_, job, batch] { w->feed(job, batch); }, Qt::QueuedConnection);
+}
+
+void Reprocessor::endFollow(quint64 job) {
+  QMetaObject::invokeMethod(worker_, [w = worker_, job] { w->endFollow(job); }, Qt::QueuedConnection);
 }
 
 Reprocessor::~Reprocessor() {

@@ -4,6 +4,11 @@
 // job id; a newer request makes the worker abandon the older one between chunks, and anything an old
 // job still emits is dropped before it reaches the model. The decoded samples of the last file are
 // kept, so a re-run after a settings change does not parse the file again.
+//
+// Live re-run ("follow"): a request may carry samples instead of a path (a live session's samples so
+// far) and `follow`: the worker processes them, keeps its Pipeline, and then processes every live batch
+// handed to feed() until endFollow(), so a settings change restarts the live solution from the start
+// of the session while the live source (and its recording) goes on untouched.
 
 #include <QObject>
 #include <QString>
@@ -13,6 +18,7 @@
 #include <limits>
 #include <memory>
 
+#include "core/live/live_types.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "ui/session_model.hpp"
 
@@ -22,7 +28,12 @@ struct RunRequest {
   QString path;
   PipelineOptions options;
   double limit_s = std::numeric_limits<double>::infinity();  // seconds of data from the start
+  // Instead of path: these samples (a live session's so far); path then only names the source.
+  std::shared_ptr<const std::vector<ImuSample>> samples;
+  bool follow = false;  // keep the pipeline for feed() after the samples
 };
+
+using SamplesPtr = std::shared_ptr<const std::vector<ImuSample>>;
 
 struct LoadedFile;
 
@@ -33,10 +44,14 @@ class ReprocessWorker : public QObject {
   explicit ReprocessWorker(std::shared_ptr<std::atomic<quint64>> latest) : latest_(std::move(latest)) {}
   ~ReprocessWorker() override;
   void run(quint64 job, const RunRequest& request);
+  void feed(quint64 job, const live::LiveBatchPtr& batch);
+  void endFollow(quint64 job);
 
  Q_SIGNALS:
   // problems: the reader's messages, only the first time a file is read (so they are shown once).
   void started(quint64 job, sd::ui::RunInfo info, QStringList problems);
+  // The decoded samples of the file (shared, immutable), with started() of a file run.
+  void samplesLoaded(quint64 job, sd::ui::SamplesPtr samples);
   void batch(quint64 job, std::shared_ptr<const sd::ui::SessionBatch> batch);
   void finished(quint64 job);
   void failed(quint64 job, QString error);
@@ -45,6 +60,9 @@ class ReprocessWorker : public QObject {
   bool superseded(quint64 job) const { return latest_->load() != job; }
   std::shared_ptr<std::atomic<quint64>> latest_;
   std::shared_ptr<const LoadedFile> file_;
+  // Follow mode: the pipeline of job follow_job_, kept between feed() calls.
+  std::unique_ptr<Pipeline> follow_;
+  quint64 follow_job_ = 0;
 };
 
 // GUI-side owner: a worker thread, job ids, and the connection to the model.
@@ -56,6 +74,9 @@ class Reprocessor : public QObject {
   // Starts a job (superseding any running one); returns its id.
   quint64 submit(const RunRequest& request);
   quint64 latest() const { return latest_->load(); }
+  // Follow mode (RunRequest::follow): the live session's next samples, and its end.
+  void feed(quint64 job, const live::LiveBatchPtr& batch);
+  void endFollow(quint64 job);
   // Abandons the running job (its remaining output is dropped), e.g. when a live source takes over.
   void cancel() {
     latest_->store(latest_->load() + 1);
@@ -65,6 +86,7 @@ class Reprocessor : public QObject {
 
  Q_SIGNALS:
   void loaded(sd::ui::RunInfo info, QStringList problems);
+  void samplesLoaded(sd::ui::SamplesPtr samples);
   void finished(quint64 job);
   void failed(quint64 job, QString error);
 
@@ -80,3 +102,4 @@ class Reprocessor : public QObject {
 
 Q_DECLARE_METATYPE(sd::ui::RunInfo)
 Q_DECLARE_METATYPE(std::shared_ptr<const sd::ui::SessionBatch>)
+Q_DECLARE_METATYPE(sd::ui::SamplesPtr)

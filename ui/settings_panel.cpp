@@ -6,10 +6,13 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QHBoxLayout>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "core/nav/units.hpp"
 
@@ -56,6 +59,20 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   att->addRow(QStringLiteral("roll [deg]"), roll_);
   att->addRow(QStringLiteral("pitch [deg]"), pitch_);
   att->addRow(QStringLiteral("yaw [deg]"), yaw_);
+  level_ = new QPushButton(QStringLiteral("Level from accelerometers"), this);
+  level_->setToolTip(QStringLiteral("roll and pitch from the mean specific force of the still start "
+                                    "(or of the Calibrate dock's capture window)"));
+  gyrocompass_ = new QPushButton(QStringLiteral("Gyrocompass"), this);
+  gyrocompass_->setToolTip(QStringLiteral("level, then yaw from the earth rate when the gyros are good enough "
+                                          "(the verdict says why not)"));
+  auto* align_row = new QHBoxLayout;
+  align_row->addWidget(level_);
+  align_row->addWidget(gyrocompass_);
+  att->addRow(align_row);
+  align_status_ = new QLabel(this);
+  align_status_->setObjectName(QStringLiteral("AlignStatus"));
+  align_status_->setWordWrap(true);
+  att->addRow(align_status_);
 
   auto* aid = group(QStringLiteral("Aiding"));
   aiding_ = new QComboBox(this);
@@ -89,6 +106,39 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   det->addRow(QStringLiteral("kind"), kind_);
   det->addRow(QStringLiteral("window"), window_);
   det->addRow(QStringLiteral("multiplier [-]"), multiplier_);
+  threshold_mode_ = new QComboBox(this);
+  threshold_mode_->addItem(QStringLiteral("multiplier x still-start variance"), true);
+  threshold_mode_->addItem(QStringLiteral("fixed per-axis variances"), false);
+  threshold_mode_->setToolTip(QStringLiteral("variance detector: thresholds from the first seconds of rest, "
+                                             "or the fixed per-axis window variances below"));
+  det->addRow(QStringLiteral("thresholds"), threshold_mode_);
+  // The seed report's cov_filter3 thresholds as defaults: 2.8, 7.2, 1 (deg/s)^2 and 0.01 (m/s^2)^2.
+  const char* names[6] = {"var_gx", "var_gy", "var_gz", "var_ax", "var_ay", "var_az"};
+  const char* defaults[6] = {"2.8", "7.2", "1", "0.01", "0.01", "0.01"};
+  for (int i = 0; i < 6; ++i)
+    var_[i] = addField(QString::fromLatin1(names[i]), 1e-12, 1e6, 12, QString::fromLatin1(defaults[i]));
+  auto triple = [this](QLineEdit* a, QLineEdit* b, QLineEdit* c) {
+    auto* row = new QHBoxLayout;
+    for (QLineEdit* e : {a, b, c}) {
+      e->setMinimumWidth(40);
+      row->addWidget(e);
+    }
+    return row;
+  };
+  det->addRow(QStringLiteral("gyro x/y/z [(deg/s)^2]"), triple(var_[0], var_[1], var_[2]));
+  det->addRow(QStringLiteral("accel x/y/z [(m/s^2)^2]"), triple(var_[3], var_[4], var_[5]));
+
+  auto* cal = group(QStringLiteral("Calibration (applied to every sample)"));
+  calibration_ = new QLabel(this);
+  calibration_->setObjectName(QStringLiteral("CalibrationLabel"));
+  calibration_->setWordWrap(true);
+  clear_calibration_ = new QPushButton(QStringLiteral("Clear"), this);
+  cal->addRow(calibration_);
+  cal->addRow(clear_calibration_);
+  connect(clear_calibration_, &QPushButton::clicked, this,
+          [this] { setCalibration(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()); });
+  connect(level_, &QPushButton::clicked, this, &SettingsPanel::levelRequested);
+  connect(gyrocompass_, &QPushButton::clicked, this, &SettingsPanel::gyrocompassRequested);
 
   status_ = new QLabel(this);
   status_->setWordWrap(true);
@@ -100,6 +150,8 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   connect(window_, &QSpinBox::valueChanged, this, &SettingsPanel::onEdited);
   connect(residual_window_, &QSpinBox::valueChanged, this, &SettingsPanel::onEdited);
   connect(multiplier_, &QDoubleSpinBox::valueChanged, this, &SettingsPanel::onEdited);
+  connect(threshold_mode_, &QComboBox::currentIndexChanged, this, &SettingsPanel::onEdited);
+  setCalibration(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   onEdited();
 }
 
@@ -110,18 +162,25 @@ QString SettingsPanel::invalidReason() const {
       {lat_, "latitude must be within [-90, 90] deg"}, {lon_, "longitude must be within [-180, 180] deg"},
       {height_, "height must be within [-1000, 20000] m"}, {roll_, "roll must be within [-180, 180] deg"},
       {pitch_, "pitch must be within [-90, 90] deg"},     {yaw_, "yaw must be within [-360, 360] deg"},
-      {false_alarm_, "false alarm must be within [1e-9, 0.5]"}};
+      {false_alarm_, "false alarm must be within [1e-9, 0.5]"},
+      {var_[0], "gyro x variance threshold must be positive"}, {var_[1], "gyro y variance threshold must be positive"},
+      {var_[2], "gyro z variance threshold must be positive"}, {var_[3], "accel x variance threshold must be positive"},
+      {var_[4], "accel y variance threshold must be positive"}, {var_[5], "accel z variance threshold must be positive"}};
   for (const auto& [e, why] : fields)
     if (!valid(e)) return QString::fromLatin1(why);
   return {};
 }
 
 void SettingsPanel::onEdited() {
-  for (QLineEdit* e : {lat_, lon_, height_, roll_, pitch_, yaw_, false_alarm_})
+  for (QLineEdit* e : numberFields())
     e->setStyleSheet(valid(e) ? QString() : QStringLiteral("QLineEdit { border: 2px solid #d04040; }"));
   const bool aided = aiding_->currentData().toInt() != static_cast<int>(AidingMode::None);
   residual_window_->setEnabled(aided);
   false_alarm_->setEnabled(aided);
+  // Fixed thresholds are the variance detector's (Seed has the report's, GLRT its noise sigmas).
+  const bool variance = kind_->currentData().toInt() == static_cast<int>(DetectorKind::Variance);
+  threshold_mode_->setEnabled(variance);
+  multiplier_->setEnabled(!variance || thresholdsFromRest());
   const QString why = invalidReason();
   status_->setText(why.isEmpty() ? QString() : QStringLiteral("Not re-run: ") + why);
   if (why.isEmpty()) Q_EMIT changed();
@@ -141,6 +200,15 @@ std::optional<PipelineOptions> SettingsPanel::options() const {
   o.detector.multiplier = multiplier_->value();
   o.residual.window = residual_window_->value();
   o.residual.false_alarm = number(false_alarm_);
+  if (o.detector.kind == DetectorKind::Variance && !thresholdsFromRest()) {
+    // statistic = max over axes of window variance / threshold, against 1
+    o.detector_from_rest = false;
+    o.detector.gyro_ref_var_rad2_s2 = gyroVarThreshold_rad2_s2();
+    o.detector.accel_ref_var_m2_s4 = accelVarThreshold_m2_s4();
+    o.detector.multiplier = 1.0;
+  }
+  o.gyro_bias_rad_s = gyro_bias_rad_s_;
+  o.accel_bias_m_s2 = accel_bias_m_s2_;
   return o;
 }
 
@@ -151,18 +219,70 @@ void SettingsPanel::setInitialPosition(double lat_deg, double lon_deg, double he
 }
 
 void SettingsPanel::setInitialAttitude(double roll_deg, double pitch_deg, double yaw_deg) {
-  roll_->setText(QString::number(roll_deg, 'g', 10));
-  pitch_->setText(QString::number(pitch_deg, 'g', 10));
-  yaw_->setText(QString::number(yaw_deg, 'g', 10));
+  // Rounded to the fields' 6 decimals (1e-6 deg), so the validator accepts what is filled in.
+  auto text = [](double deg) { return QString::number(std::round(deg * 1e6) / 1e6, 'g', 12); };
+  roll_->setText(text(roll_deg));
+  pitch_->setText(text(pitch_deg));
+  yaw_->setText(text(yaw_deg));
 }
 
 void SettingsPanel::setAiding(AidingMode mode) {
   aiding_->setCurrentIndex(aiding_->findData(static_cast<int>(mode)));
 }
 
+QList<QLineEdit*> SettingsPanel::numberFields() const {
+  QList<QLineEdit*> l{lat_, lon_, height_, roll_, pitch_, yaw_, false_alarm_};
+  for (QLineEdit* e : var_) l << e;
+  return l;
+}
+
+Eigen::Vector3d SettingsPanel::gyroVarThreshold_rad2_s2() const {
+  const double k = units::kRadPerDeg * units::kRadPerDeg;
+  return Eigen::Vector3d(number(var_[0]), number(var_[1]), number(var_[2])) * k;
+}
+
+Eigen::Vector3d SettingsPanel::accelVarThreshold_m2_s4() const {
+  return {number(var_[3]), number(var_[4]), number(var_[5])};
+}
+
+bool SettingsPanel::thresholdsFromRest() const { return threshold_mode_->currentData().toBool(); }
+
+void SettingsPanel::setThresholdsFromRest(bool from_rest) {
+  threshold_mode_->setCurrentIndex(threshold_mode_->findData(from_rest));
+}
+
+void SettingsPanel::setAlignmentMessage(const QString& text, bool error) {
+  align_status_->setText(text);
+  align_status_->setStyleSheet(error ? QStringLiteral("color: #d63c32;") : QString());
+}
+
+QString SettingsPanel::alignmentMessage() const { return align_status_->text(); }
+
+void SettingsPanel::setCalibration(const Eigen::Vector3d& gyro_bias_rad_s, const Eigen::Vector3d& accel_bias_m_s2) {
+  const bool same = gyro_bias_rad_s == gyro_bias_rad_s_ && accel_bias_m_s2 == accel_bias_m_s2_;
+  gyro_bias_rad_s_ = gyro_bias_rad_s;
+  accel_bias_m_s2_ = accel_bias_m_s2;
+  const bool none = gyro_bias_rad_s.isZero(0.0) && accel_bias_m_s2.isZero(0.0);
+  const Eigen::Vector3d g = gyro_bias_rad_s * units::kDegPerRad;
+  const Eigen::Vector3d a = accel_bias_m_s2 * (1000.0 / units::kStandardGravity_m_s2);
+  calibration_->setText(none ? QStringLiteral("none (Calibrate dock: capture, then Apply)")
+                             : QStringLiteral("gyro bias %1 / %2 / %3 deg/s<br>accel bias %4 / %5 / %6 mg")
+                                   .arg(g.x(), 0, 'f', 4)
+                                   .arg(g.y(), 0, 'f', 4)
+                                   .arg(g.z(), 0, 'f', 4)
+                                   .arg(a.x(), 0, 'f', 2)
+                                   .arg(a.y(), 0, 'f', 2)
+                                   .arg(a.z(), 0, 'f', 2));
+  clear_calibration_->setEnabled(!none);
+  if (!same) onEdited();
+}
+
 void SettingsPanel::save(QSettings& s) const {
   s.beginGroup(QStringLiteral("panel"));
-  for (const QLineEdit* e : {lat_, lon_, height_, roll_, pitch_, yaw_, false_alarm_}) s.setValue(e->objectName(), e->text());
+  for (const QLineEdit* e : numberFields()) s.setValue(e->objectName(), e->text());
+  s.setValue(QStringLiteral("thresholds_from_rest"), thresholdsFromRest());
+  s.setValue(QStringLiteral("gyro_bias_rad_s"), QVariantList{gyro_bias_rad_s_.x(), gyro_bias_rad_s_.y(), gyro_bias_rad_s_.z()});
+  s.setValue(QStringLiteral("accel_bias_m_s2"), QVariantList{accel_bias_m_s2_.x(), accel_bias_m_s2_.y(), accel_bias_m_s2_.z()});
   s.setValue(QStringLiteral("aiding"), aiding_->currentData());
   s.setValue(QStringLiteral("detector"), kind_->currentData());
   s.setValue(QStringLiteral("window"), window_->value());
@@ -173,7 +293,7 @@ void SettingsPanel::save(QSettings& s) const {
 
 void SettingsPanel::restore(const QSettings& s) {
   const QString g = QStringLiteral("panel/");
-  for (QLineEdit* e : {lat_, lon_, height_, roll_, pitch_, yaw_, false_alarm_}) {
+  for (QLineEdit* e : numberFields()) {
     const QVariant v = s.value(g + e->objectName());
     if (v.isValid()) e->setText(v.toString());
   }
@@ -182,6 +302,12 @@ void SettingsPanel::restore(const QSettings& s) {
   if (const QVariant v = s.value(g + QStringLiteral("window")); v.isValid()) window_->setValue(v.toInt());
   if (const QVariant v = s.value(g + QStringLiteral("multiplier")); v.isValid()) multiplier_->setValue(v.toDouble());
   if (const QVariant v = s.value(g + QStringLiteral("residual_window")); v.isValid()) residual_window_->setValue(v.toInt());
+  if (const QVariant v = s.value(g + QStringLiteral("thresholds_from_rest")); v.isValid()) setThresholdsFromRest(v.toBool());
+  auto vec = [&](const QString& key) {
+    const QVariantList l = s.value(g + key).toList();
+    return l.size() == 3 ? Eigen::Vector3d(l[0].toDouble(), l[1].toDouble(), l[2].toDouble()) : Eigen::Vector3d::Zero();
+  };
+  setCalibration(vec(QStringLiteral("gyro_bias_rad_s")), vec(QStringLiteral("accel_bias_m_s2")));
 }
 
 }  // namespace sd::ui

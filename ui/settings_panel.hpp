@@ -1,7 +1,9 @@
 #pragma once
-// The left panel: start position and attitude (degrees, metres; validated), aiding mode and the
-// detector settings. Builds the PipelineOptions of a run; changed() fires on every edit that leaves
-// the panel valid (the window debounces it into a re-run).
+// The left panel: start position and attitude (degrees, metres; validated; "Level from accelerometers"
+// and "Gyrocompass" ask the window to fill them from a still window), aiding mode, the detector
+// settings (kind, window, multiplier, per-axis variance thresholds) and the applied calibration (biases
+// from the Calibrate dock). Builds the PipelineOptions of a run; changed() fires on every edit that
+// leaves the panel valid (the window debounces it into a re-run).
 
 #include <QWidget>
 #include <optional>
@@ -12,6 +14,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 class QSettings;
 class QSpinBox;
 
@@ -29,28 +32,55 @@ class SettingsPanel : public QWidget {
   void setInitialPosition(double lat_deg, double lon_deg, double height_m);
   void setInitialAttitude(double roll_deg, double pitch_deg, double yaw_deg);
   void setAiding(AidingMode mode);
+  // The calibration every sample is corrected by (PipelineOptions gyro/accel bias); zero clears it.
+  void setCalibration(const Eigen::Vector3d& gyro_bias_rad_s, const Eigen::Vector3d& accel_bias_m_s2);
+  Eigen::Vector3d gyroBias_rad_s() const { return gyro_bias_rad_s_; }
+  Eigen::Vector3d accelBias_m_s2() const { return accel_bias_m_s2_; }
+  // The alignment's verdict under the attitude fields (error: shown in red).
+  void setAlignmentMessage(const QString& text, bool error);
+  QString alignmentMessage() const;
+
+  // Per-axis window-variance thresholds [(rad/s)^2, (m/s^2)^2]: the fixed thresholds of the variance
+  // detector (when "fixed" is chosen) and always the Calibrate dock's motion check.
+  Eigen::Vector3d gyroVarThreshold_rad2_s2() const;
+  Eigen::Vector3d accelVarThreshold_m2_s4() const;
+  // True: thresholds = multiplier x the still start's variance (default); false: the fixed ones.
+  bool thresholdsFromRest() const;
+  void setThresholdsFromRest(bool from_rest);
 
   void save(QSettings& s) const;
   void restore(const QSettings& s);
 
   // For tests: the editable widgets by name ("lat", "lon", "height", "roll", "pitch", "yaw",
-  // "false_alarm").
+  // "false_alarm", "var_gx", "var_gy", "var_gz" [(deg/s)^2], "var_ax", "var_ay", "var_az" [(m/s^2)^2]).
   QLineEdit* field(const QString& name) const;
   QComboBox* aidingBox() const { return aiding_; }
   QComboBox* detectorBox() const { return kind_; }
   QSpinBox* windowBox() const { return window_; }
   QDoubleSpinBox* multiplierBox() const { return multiplier_; }
   QSpinBox* residualWindowBox() const { return residual_window_; }
+  QComboBox* thresholdModeBox() const { return threshold_mode_; }
+  QPushButton* levelButton() const { return level_; }
+  QPushButton* gyrocompassButton() const { return gyrocompass_; }
 
  Q_SIGNALS:
   void changed();
+  void levelRequested();
+  void gyrocompassRequested();
 
  private:
   QLineEdit* addField(const QString& name, double lo, double hi, int decimals, const QString& value);
   void onEdited();
 
+  QList<QLineEdit*> numberFields() const;
+
   QLineEdit *lat_, *lon_, *height_, *roll_, *pitch_, *yaw_, *false_alarm_;
-  QComboBox *aiding_, *kind_;
+  QLineEdit* var_[6];
+  QComboBox *aiding_, *kind_, *threshold_mode_;
+  QPushButton *level_, *gyrocompass_, *clear_calibration_;
+  QLabel *align_status_, *calibration_;
+  Eigen::Vector3d gyro_bias_rad_s_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_bias_m_s2_ = Eigen::Vector3d::Zero();
   QSpinBox *window_, *residual_window_;
   QDoubleSpinBox* multiplier_;
   QLabel* status_;

@@ -189,6 +189,14 @@ void SourcePanel::setState(live::LinkState state) {
   connect_->setEnabled(!serial_session);
 }
 
+void SourcePanel::showReplayFinished() {
+  setState(live::LinkState::Finished);
+  const QString style = QStringLiteral("font-weight: bold; padding: 1px 8px; color: white; background: #5a6b80;");
+  state_->setText(QStringLiteral("replay finished"));
+  state_->setStyleSheet(style);
+  Q_EMIT stateShown(state_->text(), style);
+}
+
 QString SourcePanel::stateText() const {
   return state_->text();
 }

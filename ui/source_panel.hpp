@@ -31,6 +31,8 @@ class SourcePanel : public QWidget {
   // The state label: idle / connecting / live / link lost / replay / replay paused.
   void setState(live::LinkState state);
   QString stateText() const;
+  // A replay reached the end of the file: "replay finished" until the next state.
+  void showReplayFinished();
   void setHealth(const live::LiveHealth& h);
   // Seek bar span and position, device time [s].
   void setReplaySpan(double start_s, double end_s);

@@ -13,7 +13,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
-#include <cstdio>
 
 #include "core/nav/rotation.hpp"
 #include "core/nav/units.hpp"
@@ -23,40 +22,14 @@
 #include "ui/screenshot.hpp"
 #include "ui/session_model.hpp"
 #include "ui/settings_panel.hpp"
+#include "tests/ui/ui_fixture.hpp"
 
 using namespace sd;
 using namespace sd::ui;
 
 namespace {
-constexpr int kRunTimeout_ms = 15000;  // a 20 s recording processes in well under a second
-
-// 20 s at 200 Hz in the increments layout: 8 s level rest, 4 s of 1 m/s^2 forward then back, 8 s rest,
-// with small deterministic noise (a still sensor with zero variance would make the rest-derived
-// thresholds degenerate), plus one malformed line that must be counted, not fatal.
-QString writeRecording(const QString& dir) {
-  const QString path = dir + QStringLiteral("/cart.txt");
-  std::FILE* f = std::fopen(path.toLocal8Bit().constData(), "w");
-  std::fprintf(f, "# time_s dtheta_x dtheta_y dtheta_z dvel_x dvel_y dvel_z\n");
-  const double dt = 0.005, g = 9.79;
-  unsigned state = 12345u;
-  auto noise = [&state] {
-    state = state * 1664525u + 1013904223u;
-    return (static_cast<double>(state >> 8) / 16777216.0 - 0.5);
-  };
-  for (int k = 1; k <= 4000; ++k) {
-    const double t = k * dt;
-    const double ax = (t > 8.0 && t <= 10.0) ? 1.0 : (t > 10.0 && t <= 12.0) ? -1.0 : 0.0;
-    std::fprintf(f, "%.3f %.12e %.12e %.12e %.12e %.12e %.12e\n", t, 1e-5 * noise(), 1e-5 * noise(),
-                 1e-5 * noise(), (ax + 0.02 * noise()) * dt, 0.02 * noise() * dt, (-g + 0.02 * noise()) * dt);
-    if (k == 100) std::fprintf(f, "this line is not a sample\n");
-  }
-  std::fclose(f);
-  return path;
-}
-
-bool waitRun(MainWindow& w, quint64 after_job) {
-  return QTest::qWaitFor([&] { return w.session()->complete() && w.session()->job() > after_job; }, kRunTimeout_ms);
-}
+constexpr int kRunTimeout_ms = test_ui::kWait_ms;
+using test_ui::waitRun;
 }  // namespace
 
 class MainWindowTest : public QObject {
@@ -67,7 +40,7 @@ class MainWindowTest : public QObject {
  private Q_SLOTS:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    file_ = writeRecording(dir_.path());
+    file_ = test_ui::writeCartRecording(dir_.path(), true);
   }
 
   void loadsAndReportsProblemsOnce() {

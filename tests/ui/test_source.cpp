@@ -10,7 +10,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
-#include <cstdio>
 
 #include "core/io/dmu_protocol.hpp"
 #include "core/io/run_format.hpp"
@@ -19,35 +18,12 @@
 #include "ui/main_window.hpp"
 #include "ui/session_model.hpp"
 #include "ui/source_panel.hpp"
+#include "tests/ui/ui_fixture.hpp"
 
 using namespace sd;
 using namespace sd::ui;
 
-namespace {
-constexpr int kWait_ms = 10000;  // bounded waits; each condition is met in well under a second here
-
-// 20 s at 200 Hz in the increments layout, level and still but for 1 m/s^2 forward 8..10 s and back
-// 10..12 s, with small deterministic noise (same shape as test_main_window's recording).
-QString writeRecording(const QString& dir) {
-  const QString path = dir + QStringLiteral("/cart.txt");
-  std::FILE* f = std::fopen(path.toLocal8Bit().constData(), "w");
-  std::fprintf(f, "# time_s dtheta_x dtheta_y dtheta_z dvel_x dvel_y dvel_z\n");
-  const double dt = 0.005, g = 9.79;
-  unsigned state = 12345u;
-  auto noise = [&state] {
-    state = state * 1664525u + 1013904223u;
-    return (static_cast<double>(state >> 8) / 16777216.0 - 0.5);
-  };
-  for (int k = 1; k <= 4000; ++k) {
-    const double t = k * dt;
-    const double ax = (t > 8.0 && t <= 10.0) ? 1.0 : (t > 10.0 && t <= 12.0) ? -1.0 : 0.0;
-    std::fprintf(f, "%.3f %.12e %.12e %.12e %.12e %.12e %.12e\n", t, 1e-5 * noise(), 1e-5 * noise(),
-                 1e-5 * noise(), (ax + 0.02 * noise()) * dt, 0.02 * noise() * dt, (-g + 0.02 * noise()) * dt);
-  }
-  std::fclose(f);
-  return path;
-}
-}  // namespace
+using test_ui::kWait_ms;
 
 class SourceTest : public QObject {
   Q_OBJECT
@@ -57,7 +33,7 @@ class SourceTest : public QObject {
  private Q_SLOTS:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    file_ = writeRecording(dir_.path());
+    file_ = test_ui::writeCartRecording(dir_.path());
   }
 
   void ptyDeviceStreamsIntoTheModelAndRecords() {
@@ -184,6 +160,11 @@ class SourceTest : public QObject {
     QTest::mouseClick(sp->playButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(w.session()->complete(), kWait_ms);
     QVERIFY(std::abs(w.session()->endTime() - 20.0) < 0.005);
+    // The end of the file is shown as such, in the dock and in the status bar.
+    QTRY_COMPARE_WITH_TIMEOUT(sp->stateText(), QStringLiteral("replay finished"), kWait_ms);
+    QCOMPARE(w.stateChipText(), QStringLiteral("replay finished"));
+    QVERIFY(w.replayFinished());
+    QVERIFY(w.statusText().contains(QStringLiteral("replay finished")));
     w.stopLive();
   }
 };

@@ -1,0 +1,166 @@
+#include "ui/run_export.hpp"
+
+#include <QDateTime>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <deque>
+
+#include "core/io/export_run.hpp"
+#include "core/nav/rotation.hpp"
+#include "core/nav/units.hpp"
+
+namespace sd::ui {
+
+namespace {
+std::string num(double v) { return QString::number(v, 'g', 12).toStdString(); }
+
+const char* aidingName(AidingMode m) {
+  switch (m) {
+    case AidingMode::None: return "none";
+    case AidingMode::Zupt: return "zupt";
+    case AidingMode::ZuptNhc: return "zupt+nhc";
+  }
+  return "none";
+}
+
+QJsonObject metadata(const RunExportRequest& r, const RunExportResult& res) {
+  const PipelineOptions& o = r.options;
+  const EulerAngles e = eulerFromDcm(o.initial.C_n_b);
+  QJsonArray notes;
+  for (const Annotation& a : r.annotations)
+    notes.append(QJsonObject{{QStringLiteral("start_s"), a.start_s},
+                             {QStringLiteral("end_s"), a.end_s},
+                             {QStringLiteral("label"), a.label},
+                             {QStringLiteral("category"), a.category}});
+  auto vec = [](const Eigen::Vector3d& v) { return QJsonArray{v.x(), v.y(), v.z()}; };
+  return QJsonObject{
+      {QStringLiteral("format"), QStringLiteral("strapdown-export")},
+      {QStringLiteral("software_version"), QStringLiteral(STRAPDOWN_VERSION)},
+      {QStringLiteral("exported_utc"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)},
+      {QStringLiteral("source"), r.source},
+      {QStringLiteral("csv"), r.csv_path},
+      {QStringLiteral("rows"), static_cast<double>(res.rows)},
+      {QStringLiteral("time_range_s"), QJsonArray{std::isfinite(r.from_s) ? QJsonValue(r.from_s) : QJsonValue(),
+                                                  std::isfinite(r.to_s) ? QJsonValue(r.to_s) : QJsonValue()}},
+      {QStringLiteral("settings"),
+       QJsonObject{{QStringLiteral("aiding"), QString::fromLatin1(aidingName(o.aiding))},
+                   {QStringLiteral("detector"), QString::fromLatin1(toString(o.detector.kind).data(),
+                                                                  static_cast<qsizetype>(toString(o.detector.kind).size()))},
+                   {QStringLiteral("detector_window"), o.detector.window},
+                   {QStringLiteral("detector_multiplier"), o.detector.multiplier},
+                   {QStringLiteral("detector_from_rest"), o.detector_from_rest},
+                   {QStringLiteral("rest_capture_s"), o.rest_capture_s},
+                   {QStringLiteral("gyro_bias_rad_s"), vec(o.gyro_bias_rad_s)},
+                   {QStringLiteral("accel_bias_m_s2"), vec(o.accel_bias_m_s2)}}},
+      {QStringLiteral("initial"),
+       QJsonObject{{QStringLiteral("lat_deg"), units::radToDeg(o.initial.lat_rad)},
+                   {QStringLiteral("lon_deg"), units::radToDeg(o.initial.lon_rad)},
+                   {QStringLiteral("height_m"), o.initial.height_m},
+                   {QStringLiteral("vel_n_m_s"), vec(o.initial.vel_n_m_s)},
+                   {QStringLiteral("roll_deg"), units::radToDeg(e.roll_rad)},
+                   {QStringLiteral("pitch_deg"), units::radToDeg(e.pitch_rad)},
+                   {QStringLiteral("yaw_deg"), units::radToDeg(e.yaw_rad)}}},
+      {QStringLiteral("annotations"), notes}};
+}
+}  // namespace
+
+RunExportResult exportRun(const RunExportRequest& r) {
+  RunExportResult res;
+  if (!r.samples || r.samples->empty()) {
+    res.error = QStringLiteral("nothing to export: no samples in this session");
+    return res;
+  }
+  const std::vector<ImuSample>& samples = *r.samples;
+  std::vector<double> times;
+  times.reserve(samples.size());
+  for (const ImuSample& s : samples)
+    if (s.dt_s > 0.0) times.push_back(s.time_s);  // the Pipeline ignores the others
+  std::vector<ExportAnnotation> notes;
+  for (const Annotation& a : r.annotations) notes.push_back({a.start_s, a.end_s, a.label.toStdString()});
+  const std::vector<std::string> events = assignEvents(times, notes);
+
+  const bool aided = r.options.aiding != AidingMode::None;
+  ExportCsvWriter writer(r.csv_path.toStdString(), defaultExportColumns(false, aided));
+  if (!writer.ok()) {
+    res.error = QString::fromStdString(writer.error());
+    return res;
+  }
+  PipelineOptions options = r.options;
+  const ImuSample* first = nullptr;
+  for (const ImuSample& s : samples)
+    if (s.dt_s > 0.0) {
+      first = &s;
+      break;
+    }
+  if (!first) {
+    res.error = QStringLiteral("nothing to export: no sample with a positive interval");
+    return res;
+  }
+  options.initial.time_s = first->time_s - first->dt_s;
+  const EulerAngles e = eulerFromDcm(options.initial.C_n_b);
+  writer.writeHeader({
+      "strapdown-studio export (core/io ExportCsvWriter, as `strapdown export`), software version " +
+          std::string(STRAPDOWN_VERSION) + ", exported " +
+          QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString(),
+      "input = " + r.source.toStdString(),
+      std::string("settings.aiding = ") + aidingName(options.aiding),
+      "settings.time_range_s = [" + num(r.from_s) + ", " + num(r.to_s) + "]",
+      "initial.lat_deg,lon_deg,height_m = " + num(units::radToDeg(options.initial.lat_rad)) + ", " +
+          num(units::radToDeg(options.initial.lon_rad)) + ", " + num(options.initial.height_m),
+      "initial.roll_deg,pitch_deg,yaw_deg = " + num(units::radToDeg(e.roll_rad)) + ", " +
+          num(units::radToDeg(e.pitch_rad)) + ", " + num(units::radToDeg(e.yaw_rad)),
+      "calibration.gyro_bias_rad_s = " + num(options.gyro_bias_rad_s.x()) + ", " + num(options.gyro_bias_rad_s.y()) +
+          ", " + num(options.gyro_bias_rad_s.z()),
+      "calibration.accel_bias_m_s2 = " + num(options.accel_bias_m_s2.x()) + ", " + num(options.accel_bias_m_s2.y()) +
+          ", " + num(options.accel_bias_m_s2.z()),
+      "units: SI and degrees as named; body FRD, navigation NED; accel is specific force; flags 0/1; "
+      "detector statistic and threshold dimensionless; event = annotation labels"});
+
+  // One output per sample, in order, possibly later than its sample (the ZUPT look-ahead).
+  Pipeline pipeline(options);
+  std::deque<std::size_t> queue;  // indices into samples; k-th queued sample has event k
+  std::size_t event = 0;
+  std::deque<std::size_t> event_of;
+  auto take = [&](const std::vector<PipelineOutput>& outs) {
+    for (const PipelineOutput& o : outs) {
+      if (queue.empty()) break;
+      const ImuSample& s = samples[queue.front()];
+      if (s.time_s >= r.from_s && s.time_s <= r.to_s) {
+        writer.write({&s, std::nan(""), &o, &events[event_of.front()]});
+        ++res.rows;
+      }
+      queue.pop_front();
+      event_of.pop_front();
+    }
+  };
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (!(samples[i].dt_s > 0.0)) continue;
+    queue.push_back(i);
+    event_of.push_back(event++);
+    take(pipeline.push(samples[i]));
+  }
+  take(pipeline.finish());
+  res.samples = times.size();
+  if (!writer.close()) {
+    res.error = QString::fromStdString(writer.error());
+    return res;
+  }
+  if (!r.json_path.isEmpty()) {
+    QFile f(r.json_path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+        f.write(QJsonDocument(metadata(r, res)).toJson()) < 0 || !f.flush()) {
+      res.error = r.json_path + QStringLiteral(": ") + f.errorString();
+      return res;
+    }
+  }
+  if (res.rows == 0) {
+    res.error = QStringLiteral("no samples with time_s in [%1, %2] s").arg(r.from_s).arg(r.to_s);
+    return res;
+  }
+  res.ok = true;
+  return res;
+}
+
+}  // namespace sd::ui

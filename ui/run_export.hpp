@@ -1,0 +1,51 @@
+#pragma once
+// File > Export from the window: the session's samples through the Pipeline (the window's settings)
+// into core/io's ExportCsvWriter, the same writer and columns as `strapdown export`, with the window's
+// annotations in the event column; optionally a JSON file with the settings, initial state and
+// annotations. The whole run is processed; only rows with time_s in [from_s, to_s] are written.
+// No widgets: runs on any thread.
+//
+// PDF: the report room's writer is reached through a PdfExporter the lead registers at merge
+// (MainWindow::setPdfExporter); the dialog offers PDF only when one is set.
+
+#include <QString>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "core/nav/imu_sample.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "ui/annotation_model.hpp"
+
+namespace sd::ui {
+
+struct RunExportRequest {
+  QString csv_path;
+  QString json_path;  // empty: no metadata file
+  double from_s = -std::numeric_limits<double>::infinity();
+  double to_s = std::numeric_limits<double>::infinity();
+  PipelineOptions options;
+  std::shared_ptr<const std::vector<ImuSample>> samples;
+  std::vector<Annotation> annotations;
+  QString source;  // file or port, for the header
+};
+
+struct RunExportResult {
+  bool ok = false;
+  QString error;
+  std::uint64_t rows = 0;
+  std::uint64_t samples = 0;
+};
+
+RunExportResult exportRun(const RunExportRequest& request);
+
+// The PDF hook: the same request (csv_path unused) plus the PDF's path.
+struct PdfExportRequest {
+  RunExportRequest run;
+  QString pdf_path;
+};
+using PdfExporter = std::function<bool(const PdfExportRequest& request, QString& error)>;
+
+}  // namespace sd::ui
