@@ -3,6 +3,8 @@
 #   docs/screenshots/main.png   the bundled demo run (simulated IMU300CC cart, GyroView log, ZUPT + NHC)
 #   docs/screenshots/navego.png the bundled NaveGo excerpt (free inertial, known start)
 #   docs/screenshots/aided.png  a simulated rectangle cart run with ZUPT + NHC aiding
+#   docs/screenshots/source.png     the demo run with the Source tab in front
+#   docs/screenshots/calibrate.png  the demo run with the Calibrate tab after a capture of its first still window
 # usage: scripts/screenshots.sh [BUILD_DIR]   (default build/dev)
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,4 +20,8 @@ run --replay "$root/resources/demo/cart_rectangle_gyroview.txt" \
 run --replay "$root/resources/demo/navego_100s_increments.txt" \
     --init-lla=-32.8307739996,-68.7927820001,700 --init-rpy 0,0,345 --screenshot "$out/navego.png"
 run --simulate rectangle --aiding zupt+nhc --screenshot "$out/aided.png"
-echo "wrote $out/main.png $out/navego.png $out/aided.png"
+run --replay "$root/resources/demo/cart_rectangle_gyroview.txt" \
+    --init-lla=40.752169,-89.672332,250 --init-rpy 0,0,0 --aiding zupt+nhc --show-source --screenshot "$out/source.png"
+run --replay "$root/resources/demo/cart_rectangle_gyroview.txt" \
+    --init-lla=40.752169,-89.672332,250 --init-rpy 0,0,0 --aiding zupt+nhc --show-calibrate --screenshot "$out/calibrate.png"
+echo "wrote $out/main.png $out/navego.png $out/aided.png $out/source.png $out/calibrate.png"

@@ -31,16 +31,28 @@ QTableWidget* table(const QStringList& columns, QWidget* parent) {
   t->setEditTriggers(QAbstractItemView::NoEditTriggers);
   t->setSelectionMode(QAbstractItemView::NoSelection);
   t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  t->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  t->horizontalHeader()->setMinimumSectionSize(30);
+  QFont small = t->font();
+  small.setPointSizeF(small.pointSizeF() * 0.9);
+  t->setFont(small);
+  t->horizontalHeader()->setFont(small);
+  t->verticalHeader()->setFont(small);
+  const int row_h = QFontMetrics(small).height() + 6;
+  t->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  t->verticalHeader()->setDefaultSectionSize(row_h);
   t->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   t->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  t->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+  t->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);  // the dock decides the width
+  t->setMinimumWidth(200);
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < t->columnCount(); ++c) {
       auto* item = new QTableWidgetItem;
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       t->setItem(r, c, item);
     }
+  t->setWordWrap(false);
+  // All six rows visible without a scroll bar (the dock scrolls as a whole).
+  t->setFixedHeight(t->horizontalHeader()->sizeHint().height() + 6 * row_h + 2 * t->frameWidth() + 2);
   return t;
 }
 
@@ -55,16 +67,20 @@ CalibratePanel::CalibratePanel(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout(cap);
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   mode_ = new QComboBox(cap);
-  mode_->addItem(QStringLiteral("live stream, from now"), static_cast<int>(Mode::Live));
-  mode_->addItem(QStringLiteral("recording: first still window"), static_cast<int>(Mode::FirstStill));
-  mode_->addItem(QStringLiteral("recording: time range"), static_cast<int>(Mode::Range));
+  mode_->addItem(QStringLiteral("live, from now"), static_cast<int>(Mode::Live));
+  mode_->addItem(QStringLiteral("first still window"), static_cast<int>(Mode::FirstStill));
+  mode_->addItem(QStringLiteral("time range"), static_cast<int>(Mode::Range));
+  mode_->setToolTip(QStringLiteral("live: the stream from the moment Capture is pressed; otherwise the loaded "
+                                   "recording (the first still window, or every sample of a time range)"));
   mode_->setCurrentIndex(1);
   form->addRow(QStringLiteral("samples from"), mode_);
   from_ = new QDoubleSpinBox(cap);
   to_ = new QDoubleSpinBox(cap);
   for (QDoubleSpinBox* b : {from_, to_}) {
-    b->setRange(-1e9, 1e9);
-    b->setDecimals(3);
+    b->setRange(-1e7, 1e7);
+    b->setDecimals(2);
+    b->setMinimumWidth(60);
+    b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     b->setSuffix(QStringLiteral(" s"));
   }
   to_->setValue(5.0);
@@ -72,7 +88,7 @@ CalibratePanel::CalibratePanel(QWidget* parent) : QWidget(parent) {
   range->addWidget(from_);
   range->addWidget(new QLabel(QStringLiteral(".."), cap));
   range->addWidget(to_);
-  form->addRow(QStringLiteral("range (device time)"), range);
+  form->addRow(QStringLiteral("range"), range);
   samples_ = new QSpinBox(cap);
   samples_->setRange(20, 10000000);
   samples_->setValue(1000);
@@ -99,20 +115,26 @@ CalibratePanel::CalibratePanel(QWidget* parent) : QWidget(parent) {
 
   auto* var = new QGroupBox(QStringLiteral("Window variance against the thresholds"), this);
   auto* vl = new QVBoxLayout(var);
-  variance_ = table({QStringLiteral("variance"), QStringLiteral("threshold"), QStringLiteral("unit")}, var);
+  variance_ = table({QStringLiteral("variance"), QStringLiteral("threshold")}, var);
   variance_->setToolTip(QStringLiteral("above its threshold on any axis: motion (the capture aborts)"));
   vl->addWidget(variance_);
+  auto* var_units = new QLabel(QStringLiteral("gyro (deg/s)^2, accel (m/s^2)^2; red: motion"), var);
+  var_units->setWordWrap(true);
+  vl->addWidget(var_units);
   top->addWidget(var);
 
   auto* res = new QGroupBox(QStringLiteral("Captured statistics"), this);
   auto* rl = new QVBoxLayout(res);
-  result_ = table({QStringLiteral("mean"), QStringLiteral("min"), QStringLiteral("max"), QStringLiteral("unit"),
-                   QStringLiteral("std error"), QStringLiteral("bias")},
+  result_ = table({QStringLiteral("mean"), QStringLiteral("min"), QStringLiteral("max"), QStringLiteral("std err"),
+                   QStringLiteral("bias")},
                   res);
   result_->setToolTip(QStringLiteral(
       "mean, min, max in deg/s and m/s^2; standard error of the mean and bias in deg/s (gyro) and mg (accel). "
       "Bias = mean - earth rate (gyro) or mean - gravity (accel) at the start attitude"));
   rl->addWidget(result_);
+  auto* res_units = new QLabel(QStringLiteral("gyro rows in deg/s; accel rows in m/s^2, std error and bias in mg"), res);
+  res_units->setWordWrap(true);
+  rl->addWidget(res_units);
   apply_gyro_ = new QCheckBox(QStringLiteral("apply gyro bias"), res);
   apply_gyro_->setChecked(true);
   apply_accel_ = new QCheckBox(QStringLiteral("apply accelerometer bias"), res);
@@ -124,8 +146,8 @@ CalibratePanel::CalibratePanel(QWidget* parent) : QWidget(parent) {
   apply_->setToolTip(QStringLiteral("remove these biases from every sample (the pipeline's calibration); re-runs"));
   save_ = new QPushButton(QStringLiteral("Save..."), res);
   load_ = new QPushButton(QStringLiteral("Load..."), res);
+  rl->addWidget(apply_);
   auto* row = new QHBoxLayout;
-  row->addWidget(apply_);
   row->addWidget(save_);
   row->addWidget(load_);
   rl->addLayout(row);
@@ -225,7 +247,6 @@ void CalibratePanel::showVariance() {
   for (int i = 0; i < 6; ++i) {
     const double scale = i < 3 ? units::kDegPerRad * units::kDegPerRad : 1.0;  // (deg/s)^2 at the edge
     variance_->item(i, 1)->setText(num(t(i) * scale));
-    variance_->item(i, 2)->setText(i < 3 ? QStringLiteral("(deg/s)^2") : QStringLiteral("(m/s^2)^2"));
     if (!v) continue;
     variance_->item(i, 0)->setText(num((*v)(i) * scale));
     variance_->item(i, 0)->setForeground((*v)(i) > t(i) ? QColor(214, 60, 50) : QColor(40, 150, 60));
@@ -241,12 +262,14 @@ void CalibratePanel::showResult() {
     const AxisStats& a = r.si[static_cast<std::size_t>(i)];
     const double s = i < 3 ? units::kDegPerRad : 1.0;       // deg/s or m/s^2
     const double e = i < 3 ? units::kDegPerRad : kMgPerMs2;  // deg/s or mg
-    result_->item(i, 0)->setText(num(a.mean * s, 6));
-    result_->item(i, 1)->setText(num(a.min * s));
-    result_->item(i, 2)->setText(num(a.max * s));
-    result_->item(i, 3)->setText(i < 3 ? QStringLiteral("deg/s") : QStringLiteral("m/s^2"));
-    result_->item(i, 4)->setText(num(a.std_error * e, 3) + (i < 3 ? QStringLiteral(" deg/s") : QStringLiteral(" mg")));
-    result_->item(i, 5)->setText(num(bias(i) * e, 4) + (i < 3 ? QStringLiteral(" deg/s") : QStringLiteral(" mg")));
+    result_->item(i, 0)->setText(QString::number(a.mean * s, 'f', i < 3 ? 4 : 3));  // 1e-4 deg/s, 1 mm/s^2
+    result_->item(i, 1)->setText(num(a.min * s, 3));
+    result_->item(i, 2)->setText(num(a.max * s, 3));
+    result_->item(i, 3)->setText(num(a.std_error * e, 2));
+    result_->item(i, 4)->setText(num(bias(i) * e, 3));
+    for (int c = 0; c < 5; ++c)
+      result_->item(i, c)->setToolTip(i < 3 ? QStringLiteral("deg/s")
+                                            : (c >= 3 ? QStringLiteral("mg") : QStringLiteral("m/s^2")));
   }
 }
 

@@ -251,7 +251,7 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, problems);
   tabifyDockWidget(notes, problems);
   notes->raise();
-  resizeDocks({settings, notes}, {620, 260}, Qt::Vertical);
+  resizeDocks({settings, notes}, {720, 180}, Qt::Vertical);
   buildSourceDock();
   buildCalibrateDock();
   settings->raise();

@@ -26,7 +26,7 @@ void MainWindow::buildCalibrateDock() {
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   dock->setWidget(scroll);
-  dock->setMinimumWidth(290);
+  dock->setMinimumWidth(350);  // the statistics table's five columns; the tabbed docks share it
   // A third tab beside Settings and Source, so the plots keep their space.
   addDockWidget(Qt::LeftDockWidgetArea, dock);
   tabifyDockWidget(findChild<QDockWidget*>(QStringLiteral("SourceDock")), dock);

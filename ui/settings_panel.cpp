@@ -65,10 +65,8 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   gyrocompass_ = new QPushButton(QStringLiteral("Gyrocompass"), this);
   gyrocompass_->setToolTip(QStringLiteral("level, then yaw from the earth rate when the gyros are good enough "
                                           "(the verdict says why not)"));
-  auto* align_row = new QHBoxLayout;
-  align_row->addWidget(level_);
-  align_row->addWidget(gyrocompass_);
-  att->addRow(align_row);
+  att->addRow(level_);
+  att->addRow(gyrocompass_);
   align_status_ = new QLabel(this);
   align_status_->setObjectName(QStringLiteral("AlignStatus"));
   align_status_->setWordWrap(true);
@@ -107,8 +105,8 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   det->addRow(QStringLiteral("window"), window_);
   det->addRow(QStringLiteral("multiplier [-]"), multiplier_);
   threshold_mode_ = new QComboBox(this);
-  threshold_mode_->addItem(QStringLiteral("multiplier x still-start variance"), true);
-  threshold_mode_->addItem(QStringLiteral("fixed per-axis variances"), false);
+  threshold_mode_->addItem(QStringLiteral("x still-start variance"), true);
+  threshold_mode_->addItem(QStringLiteral("fixed per axis"), false);
   threshold_mode_->setToolTip(QStringLiteral("variance detector: thresholds from the first seconds of rest, "
                                              "or the fixed per-axis window variances below"));
   det->addRow(QStringLiteral("thresholds"), threshold_mode_);
@@ -120,13 +118,16 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   auto triple = [this](QLineEdit* a, QLineEdit* b, QLineEdit* c) {
     auto* row = new QHBoxLayout;
     for (QLineEdit* e : {a, b, c}) {
-      e->setMinimumWidth(40);
+      e->setMinimumWidth(36);
+      e->setMaximumWidth(70);
       row->addWidget(e);
     }
     return row;
   };
-  det->addRow(QStringLiteral("gyro x/y/z [(deg/s)^2]"), triple(var_[0], var_[1], var_[2]));
-  det->addRow(QStringLiteral("accel x/y/z [(m/s^2)^2]"), triple(var_[3], var_[4], var_[5]));
+  det->addRow(QStringLiteral("gyro [(deg/s)^2]"), triple(var_[0], var_[1], var_[2]));
+  det->addRow(QStringLiteral("accel [(m/s^2)^2]"), triple(var_[3], var_[4], var_[5]));
+  for (QLineEdit* e : var_) e->setToolTip(QStringLiteral("x, y, z window-variance threshold (also the Calibrate "
+                                                          "dock's motion check)"));
 
   auto* cal = group(QStringLiteral("Calibration (applied to every sample)"));
   calibration_ = new QLabel(this);

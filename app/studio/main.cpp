@@ -1,6 +1,7 @@
 // strapdown-studio [FILE] [--replay FILE --screenshot OUT.png [--at SECONDS]] [--init-lla LAT,LON,H]
 //                  [--init-rpy R,P,Y] [--aiding none|zupt|zupt+nhc] [--dark]
 //                  [--simulate SCENARIO [--imu PRESET] [--seed N]] [--show-source] [--connect PORT]
+//                  [--show-calibrate]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -11,6 +12,7 @@
 
 #include "core/nav/units.hpp"
 #include "core/pipeline/pipeline.hpp"
+#include "ui/calibrate_panel.hpp"
 #include "ui/main_window.hpp"
 #include "ui/screenshot.hpp"
 #include "ui/settings_panel.hpp"
@@ -71,7 +73,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption connect_port(QStringLiteral("connect"),
                                         QStringLiteral("connect to the serial device PORT (a path) at start"),
                                         QStringLiteral("PORT"));
-  parser.addOptions({replay, shot, at, lla, rpy, aiding, dark, simulate, imu, seed, show_source, connect_port});
+  const QCommandLineOption show_calibrate(
+      QStringLiteral("show-calibrate"),
+      QStringLiteral("bring the Calibrate tab to the front and capture the first still window once the file is processed"));
+  parser.addOptions({replay, shot, at, lla, rpy, aiding, dark, simulate, imu, seed, show_source, connect_port,
+                     show_calibrate});
   parser.process(app);
 
   QString file = parser.value(replay);
@@ -121,6 +127,15 @@ int main(int argc, char** argv) {
   }
   if (!window.panel()->invalidReason().isEmpty()) return fail(window.panel()->invalidReason());
   if (parser.isSet(show_source) || parser.isSet(connect_port)) window.showSourceDock();
+  if (parser.isSet(show_calibrate)) {
+    window.showCalibrateDock();
+    // Connected before the screenshot job, so the capture is on screen when it grabs.
+    QObject::connect(&window, &sd::ui::MainWindow::runFinished, &window, [&window] {
+      if (window.calibratePanel()->capture()) return;
+      window.calibratePanel()->setMode(sd::ui::CalibratePanel::Mode::FirstStill);
+      window.startCapture();
+    });
+  }
   window.show();
 
   if (screenshot) {

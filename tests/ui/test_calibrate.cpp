@@ -119,8 +119,11 @@ class CalibrateTest : public QObject {
     }
     // The table shows the mean in deg/s (gyro x: bias + earth-rate part, < 0.005 deg/s).
     QVERIFY(std::abs(c->resultTable()->item(0, 0)->text().toDouble() - 0.5) < units::radToDeg(tol_g(0)) + 0.005);
-    QCOMPARE(c->resultTable()->item(3, 3)->text(), QStringLiteral("m/s^2"));
-    QVERIFY(c->resultTable()->item(3, 5)->text().endsWith(QStringLiteral(" mg")));
+    // The accelerometer bias column is in mg (50 mm/s^2 = 5.1 mg), the mean in m/s^2.
+    QCOMPARE(c->resultTable()->item(3, 4)->toolTip(), QStringLiteral("mg"));
+    QCOMPARE(c->resultTable()->item(3, 0)->toolTip(), QStringLiteral("m/s^2"));
+    QVERIFY(std::abs(c->resultTable()->item(3, 4)->text().toDouble() - kAccelBias_m_s2.x() * 1000.0 / 9.80665) <
+            tol_a.x() * 1000.0 / 9.80665);
     // Every axis' window variance was shown against its threshold, and was below it (still).
     for (int i = 0; i < 6; ++i) {
       QVERIFY(!c->varianceTable()->item(i, 0)->text().isEmpty());
