@@ -134,7 +134,8 @@ class PanelsTest : public QObject {
     w.openFile(file_);
     QVERIFY(test_ui::waitRun(w, 0));
     QTest::mouseClick(w.sourcePanel()->emulatorButton(), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(w.source() == MainWindow::Source::Serial && w.session()->raw().size() >= 1, kWait_ms);
+    QTRY_VERIFY_WITH_TIMEOUT(w.source() == MainWindow::Source::Serial && w.session()->job() > MainWindow::kLiveJobBase,
+                             kWait_ms);
 
     // Live capture of 200 still samples from now (the file's level rest lasts 8 s).
     CalibratePanel* c = w.calibratePanel();

@@ -96,7 +96,9 @@ class SourceTest : public QObject {
     w.openFile(file_);
     QTRY_VERIFY_WITH_TIMEOUT(w.session()->complete(), kWait_ms);
     QTest::mouseClick(w.sourcePanel()->emulatorButton(), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(w.source() == MainWindow::Source::Serial && w.session()->raw().size() >= 100,
+    // The live run's own samples (the model holds the file's until the first live batch arrives).
+    QTRY_VERIFY_WITH_TIMEOUT(w.source() == MainWindow::Source::Serial && w.session()->job() > MainWindow::kLiveJobBase &&
+                                 w.session()->raw().size() >= 100,
                              kWait_ms);
     QCOMPARE(w.sourcePanel()->stateText(), QStringLiteral("live"));
     QVERIFY(w.sourcePanel()->pathEdit()->text().startsWith(QStringLiteral("/dev/")));
