@@ -6,7 +6,7 @@ add_library(strapdown_ui STATIC
   calibration.cpp calibration.hpp
   export_dialog.cpp export_dialog.hpp
   main_window.cpp main_window.hpp
-  main_window_actions.cpp main_window_calibrate.cpp main_window_live.cpp
+  main_window_actions.cpp main_window_calibrate.cpp main_window_live.cpp main_window_plots.cpp
   reprocess_worker.cpp reprocess_worker.hpp
   run_export.cpp run_export.hpp
   screenshot.cpp screenshot.hpp

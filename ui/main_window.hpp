@@ -8,7 +8,8 @@
 // opening a file (or a re-run) stops the live session; live job ids live above kLiveJobBase, so the
 // model can never mix the two.
 //
-// The class is split by job: main_window.cpp (layout, plots, offline runs, status), main_window_live.cpp
+// The class is split by job: main_window.cpp (docks, offline runs, status, freeze), main_window_plots.cpp
+// (the plots, horizon and track), main_window_live.cpp
 // (the live-session controller: serial, emulator, replay, live re-run on a settings change),
 // main_window_actions.cpp (menus, keys, annotations, freeze, export, help), main_window_calibrate.cpp
 // (the Calibrate dock and the Level / Gyrocompass buttons).
