@@ -1,109 +1,252 @@
-// Refresh time of every plot of the operator's window over a 1-hour 207 Hz history (745,200 samples
-// a channel), offscreen, and the memory that history takes. Target (issue 7): <= 10 ms a refresh,
-// < 300 MB. The history is synthetic (smooth motion plus noise): what matters here is its size.
+// The plots of the operator's window over a 1-hour 207 Hz history (745,200 samples a channel),
+// offscreen, at the window's default size (1600 x 1000): every time plot (attitude, yaw, velocity,
+// position with the 1-sigma lines, rates, accelerations, detector statistic with stationary
+// shading) and the N-E track. Targets (issue 7): <= 10 ms to refresh and paint every plot, an event
+// loop that never stalls more than 50 ms while streaming at 207 Hz, < 300 MB for the session.
+// The history is synthetic (smooth motion plus noise, aided so the sigma lines exist, stationary
+// stretches): what matters is its size. Report CPU-time medians of repetitions:
+//   strapdown_bench_plots --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <QApplication>
-#include <QPixmap>
+#include <QElapsedTimer>
+#include <QEvent>
+#include <QEventLoop>
+#include <QImage>
+#include <QPainter>
+#include <QTimer>
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "core/nav/units.hpp"
 #include "ui/main_window.hpp"
 #include "ui/plot/time_axis.hpp"
+#include "ui/plot/time_plot.hpp"
+#include "ui/plot/track_view.hpp"
 #include "ui/session_model.hpp"
 
 namespace {
 
 constexpr double kRate_hz = 207.0;
 constexpr std::size_t kSamples = 3600 * 207;
+constexpr std::size_t kFrameSamples = 7;  // 207 Hz / 30 frames a second
 
-sd::ui::MainWindow& window() {
+struct Fixture {
+  std::unique_ptr<QApplication> app;
+  std::unique_ptr<sd::ui::MainWindow> win;
+  sd::ui::RunInfo info;
+  std::size_t next = 0;  // next sample index to stream
+  unsigned state = 1u;
+  QImage image;          // the paint target, reused (as a backing store is)
+
+  double noise() {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / 16777216.0 - 0.5;
+  }
+  // Samples [next, next + n) into the model as one batch (the worker's path).
+  void stream(std::size_t n) {
+    sd::ui::SessionBatch b;
+    b.outputs.reserve(n);
+    b.rates.reserve(n);
+    for (std::size_t k = next; k < next + n; ++k) {
+      const double t = static_cast<double>(k) / kRate_hz;
+      sd::PipelineOutput o;
+      o.nav = sd::NavState{};
+      o.nav.time_s = t;
+      o.nav.lat_rad = info.origin.lat_rad + 1e-6 * std::sin(t / 60.0);
+      o.nav.lon_rad = info.origin.lon_rad + 1e-6 * std::cos(t / 45.0);
+      o.nav.height_m = 250.0 + 0.01 * noise();
+      o.nav.vel_n_m_s = {std::sin(t / 10.0), std::cos(t / 13.0), 0.01 * noise()};
+      o.nav.setAttitude({0.01 * noise(), 0.01 * noise(), 0.1 * t});
+      o.sigma_pos_ned_m = Eigen::Vector3d(0.05, 0.05, 0.1) * (1.0 + 0.001 * t);
+      o.sigma_yaw_rad = 0.01;
+      o.detection.statistic = 1.0 + std::abs(10.0 * std::sin(t / 7.0)) + noise();
+      o.detection.threshold = 2.45;
+      o.stationary = o.detection.statistic < 2.45;
+      b.outputs.push_back(o);
+      b.rates.push_back({t, Eigen::Vector3d(noise(), noise(), 0.1 + noise()) * 0.01,
+                         Eigen::Vector3d(noise(), noise(), -9.8 + noise())});
+    }
+    next += n;
+    win->session()->append(1, b);
+  }
+  // Paints every plot widget into the image at its place in the window (what the backing store gets).
+  void paintPlots() {
+    QPainter p(&image);
+    for (sd::ui::TimePlot* plot : win->plots()) static_cast<QWidget*>(plot)->render(&p, plot->mapTo(win.get(), QPoint(0, 0)));
+    auto* track = win->findChild<sd::ui::TrackView*>();
+    static_cast<QWidget*>(track)->render(&p, track->mapTo(win.get(), QPoint(0, 0)));
+  }
+  double historyMB() const {
+    return static_cast<double>(win->session()->nav().bytes() + win->session()->raw().bytes()) / 1e6;
+  }
+};
+
+double peakRssMB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // kB on Linux
+}
+
+Fixture& fixture() {
   static int argc = 1;
   static char name[] = "bench_plots";
   static char* argv[] = {name, nullptr};
-  static auto app = [] {
+  static Fixture f = [] {
+    Fixture x;
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    return std::make_unique<QApplication>(argc, argv);
-  }();
-  static auto w = [] {
-    auto win = std::make_unique<sd::ui::MainWindow>(false);
-    win->resize(1600, 1000);
-    win->show();
-    sd::ui::SessionModel* m = win->session();
-    sd::ui::RunInfo info;
-    info.origin = {sd::units::degToRad(40.0), sd::units::degToRad(-89.0), 250.0};
-    info.rate_hz = kRate_hz;
-    info.samples = kSamples;
-    m->beginRun(1, info);
-    unsigned state = 1u;
-    auto noise = [&state] {
-      state = state * 1664525u + 1013904223u;
-      return static_cast<double>(state >> 8) / 16777216.0 - 0.5;
-    };
-    const std::size_t chunk = 207 * 60;  // one minute a batch, as the worker would send it
-    for (std::size_t k0 = 0; k0 < kSamples; k0 += chunk) {
-      sd::ui::SessionBatch b;
-      for (std::size_t k = k0; k < std::min(kSamples, k0 + chunk); ++k) {
-        const double t = static_cast<double>(k) / kRate_hz;
-        sd::PipelineOutput o;
-        o.nav = sd::NavState{};
-        o.nav.time_s = t;
-        o.nav.lat_rad = info.origin.lat_rad + 1e-6 * std::sin(t / 60.0);
-        o.nav.lon_rad = info.origin.lon_rad + 1e-6 * std::cos(t / 45.0);
-        o.nav.height_m = 250.0 + 0.01 * noise();
-        o.nav.vel_n_m_s = {std::sin(t / 10.0), std::cos(t / 13.0), 0.01 * noise()};
-        o.nav.setAttitude({0.01 * noise(), 0.01 * noise(), 0.1 * t});
-        o.detection.statistic = 1.0 + std::abs(10.0 * std::sin(t / 7.0)) + noise();
-        o.detection.threshold = 2.45;
-        o.stationary = o.detection.statistic < 2.45;
-        b.outputs.push_back(o);
-        b.rates.push_back({t, Eigen::Vector3d(noise(), noise(), 0.1 + noise()) * 0.01,
-                           Eigen::Vector3d(noise(), noise(), -9.8 + noise())});
-      }
-      m->append(1, b);
-    }
-    m->endRun(1);
-    win->refreshPlots();
+    x.app = std::make_unique<QApplication>(argc, argv);
+    x.win = std::make_unique<sd::ui::MainWindow>(false);  // its default size: 1600 x 1000
+    x.win->show();
+    x.info.origin = {sd::units::degToRad(40.0), sd::units::degToRad(-89.0), 250.0};
+    x.info.rate_hz = kRate_hz;
+    x.info.samples = kSamples;
+    x.info.aided = true;
+    x.win->session()->beginRun(1, x.info);
+    // The run stays open (no endRun): the streaming cases append to it, as a live session does.
+    while (x.next < kSamples) x.stream(207 * 60);  // one minute a batch, as the worker sends it
+    x.win->refreshPlots();
     QApplication::processEvents();
-    return win;
+    x.image = QImage(x.win->size(), QImage::Format_ARGB32_Premultiplied);
+    return x;
   }();
-  return *w;
+  return f;
 }
 
-// Everything visible: a full hour in every plot (the worst case for the column scan).
-void BM_RefreshAllFullHour(benchmark::State& state) {
-  sd::ui::MainWindow& w = window();
-  w.timeAxis()->showAll();
-  for (auto _ : state) w.refreshPlots();
-  state.counters["history_MB"] =
-      static_cast<double>(w.session()->nav().bytes() + w.session()->raw().bytes()) / 1e6;
-  state.counters["samples"] = static_cast<double>(w.session()->nav().size());
+void memoryCounters(benchmark::State& state, const Fixture& f) {
+  state.counters["history_MB"] = f.historyMB();
+  state.counters["peak_rss_MB"] = peakRssMB();
+  state.counters["samples"] = static_cast<double>(f.win->session()->nav().size());
 }
-BENCHMARK(BM_RefreshAllFullHour)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// A 60 s window panned by 1 s each frame, as when scrolling through the run.
-void BM_RefreshAllPanning60s(benchmark::State& state) {
-  sd::ui::MainWindow& w = window();
+// The live case: one frame's new samples, whole run visible (the extent grows every frame, so every
+// plot changes), refresh and paint every plot.
+void BM_FrameStreamingFullHour(benchmark::State& state) {
+  Fixture& f = fixture();
+  f.win->timeAxis()->showAll();
+  for (auto _ : state) {
+    f.stream(kFrameSamples);
+    f.win->refreshPlots();
+    f.paintPlots();
+  }
+  memoryCounters(state, f);
+}
+BENCHMARK(BM_FrameStreamingFullHour)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The same frame without the paint (reduction, axes, overlays, readouts).
+void BM_RefreshStreamingFullHour(benchmark::State& state) {
+  Fixture& f = fixture();
+  f.win->timeAxis()->showAll();
+  for (auto _ : state) {
+    f.stream(kFrameSamples);
+    f.win->refreshPlots();
+  }
+}
+BENCHMARK(BM_RefreshStreamingFullHour)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// A 60 s window panned by 1 s each frame, as when scrolling through the run: refresh and paint.
+void BM_FramePanning60s(benchmark::State& state) {
+  Fixture& f = fixture();
   double t0 = 600.0;
   for (auto _ : state) {
-    w.timeAxis()->setRange(t0, t0 + 60.0);
-    w.refreshPlots();
+    f.win->timeAxis()->setRange(t0, t0 + 60.0);
+    f.win->refreshPlots();
+    f.paintPlots();
     t0 += 1.0;
   }
+  f.win->timeAxis()->showAll();
 }
-BENCHMARK(BM_RefreshAllPanning60s)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_FramePanning60s)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// Refresh plus painting the whole 1600x1000 window (what a frame costs on screen).
-void BM_RefreshAndRenderFullHour(benchmark::State& state) {
-  sd::ui::MainWindow& w = window();
-  w.timeAxis()->showAll();
+// Painting alone (the plots as the last frame left them).
+void BM_PaintPlots(benchmark::State& state) {
+  Fixture& f = fixture();
+  for (auto _ : state) f.paintPlots();
+}
+BENCHMARK(BM_PaintPlots)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Nothing new, same range: refresh skips every plot's reduction (no paint: nothing to repaint).
+void BM_RefreshUnchanged(benchmark::State& state) {
+  Fixture& f = fixture();
+  f.win->timeAxis()->showAll();
+  f.win->refreshPlots();
+  for (auto _ : state) f.win->refreshPlots();
+}
+BENCHMARK(BM_RefreshUnchanged)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
+
+// For reference: streaming frame plus a grab of the whole window (docks, panels, horizon too).
+void BM_FrameStreamingGrabWindow(benchmark::State& state) {
+  Fixture& f = fixture();
+  f.win->timeAxis()->showAll();
   for (auto _ : state) {
-    w.refreshPlots();
-    benchmark::DoNotOptimize(w.grab());
+    f.stream(kFrameSamples);
+    f.win->refreshPlots();
+    benchmark::DoNotOptimize(f.win->grab());
   }
 }
-BENCHMARK(BM_RefreshAndRenderFullHour)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_FrameStreamingGrabWindow)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Event-loop stall while streaming: the real event loop runs for 10 s; a 20 ms timer appends the
+// samples due at 207 Hz (the live controller's batch rate), the window's own 33 ms frame timer
+// redraws, the offscreen backing store paints. A 1 ms precise timer records the gap between its
+// firings: the longest the loop was busy. Counters: max and p99 gap [ms], frames painted.
+class PaintCounter : public QObject {
+ public:
+  int paints = 0;
+  bool eventFilter(QObject*, QEvent* e) override {
+    if (e->type() == QEvent::Paint) ++paints;
+    return false;
+  }
+};
+
+void BM_StreamStall(benchmark::State& state) {
+  Fixture& f = fixture();
+  f.win->timeAxis()->showAll();
+  constexpr int kRun_ms = 10000;
+  std::vector<double> gaps_ms;
+  int paints = 0;
+  for (auto _ : state) {
+    PaintCounter counter;
+    f.win->plots().front()->viewport()->installEventFilter(&counter);
+    gaps_ms.clear();
+    QElapsedTimer clock;
+    clock.start();
+    const std::size_t first = f.next;
+    QTimer feed;
+    feed.setInterval(20);
+    QObject::connect(&feed, &QTimer::timeout, [&] {
+      const auto due = first + static_cast<std::size_t>(static_cast<double>(clock.elapsed()) * 1e-3 * kRate_hz);
+      if (due > f.next) f.stream(due - f.next);
+    });
+    QTimer tick;
+    tick.setTimerType(Qt::PreciseTimer);
+    tick.setInterval(1);
+    qint64 last_ns = clock.nsecsElapsed();
+    QObject::connect(&tick, &QTimer::timeout, [&] {
+      const qint64 now = clock.nsecsElapsed();
+      gaps_ms.push_back(static_cast<double>(now - last_ns) * 1e-6);
+      last_ns = now;
+    });
+    feed.start();
+    tick.start();
+    QEventLoop loop;
+    QTimer::singleShot(kRun_ms, &loop, &QEventLoop::quit);
+    loop.exec();
+    feed.stop();
+    tick.stop();
+    f.win->plots().front()->viewport()->removeEventFilter(&counter);
+    paints = counter.paints;
+  }
+  std::sort(gaps_ms.begin(), gaps_ms.end());
+  state.counters["max_gap_ms"] = gaps_ms.empty() ? 0.0 : gaps_ms.back();
+  state.counters["p99_gap_ms"] = gaps_ms.empty() ? 0.0 : gaps_ms[gaps_ms.size() * 99 / 100];
+  state.counters["paints_per_s"] = paints / (kRun_ms * 1e-3);
+  memoryCounters(state, f);
+}
+BENCHMARK(BM_StreamStall)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

@@ -60,9 +60,10 @@ class PlotReduceTest : public QObject {
     QCOMPARE(sa, sb);
   }
 
-  void blockSummariesGiveTheSameResult() {
+  void pyramidGivesTheSameResult() {
     // Random-ish data with NaN stretches (sigma channels are NaN without aiding), many zoom levels
-    // and offsets: the block path must reproduce the sample-by-sample reduction exactly.
+    // and offsets: the pyramid path must reproduce the sample-by-sample reduction exactly
+    // (tests/ui/test_plot_pyramid.cpp checks both against a brute-force reduction).
     const std::size_t n = 100003;
     std::vector<double> t(n);
     std::vector<float> y(n);
@@ -73,14 +74,15 @@ class PlotReduceTest : public QObject {
       y[i] = static_cast<float>(state >> 8) / 16777216.0f;
       if ((i / 1000) % 7 == 3) y[i] = std::nanf("");
     }
-    std::vector<sd::ui::BlockSummary> blocks;
-    for (std::size_t b = 0; (b + 1) * sd::ui::kBlock <= n; ++b) blocks.push_back(sd::ui::summarizeBlock(y.data(), b));
+    sd::ui::MinMaxPyramid pyramid;
+    pyramid.update(y.data(), n);
+    QCOMPARE(pyramid.levels(), 4);  // 16, 256, 4096, 65536 samples a block
     for (double span : {480.0, 100.0, 17.3}) {
       for (double t0 : {0.0, 3.1, 123.4}) {
         QList<QPointF> plain, fast;
         YRange rp, rf;
         reduceToColumns(t.data(), y.data(), n, t0, t0 + span, 300, plain, rp);
-        reduceToColumns(t.data(), y.data(), n, t0, t0 + span, 300, fast, rf, &blocks);
+        reduceToColumns(t.data(), y.data(), n, t0, t0 + span, 300, fast, rf, &pyramid);
         QCOMPARE(fast, plain);
         QCOMPARE(rf.min, rp.min);
         QCOMPARE(rf.max, rp.max);

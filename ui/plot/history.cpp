@@ -7,7 +7,9 @@ namespace sd::ui {
 void History::reset(int channels) {
   time_.clear();
   channels_.assign(static_cast<std::size_t>(channels), {});
-  blocks_.assign(static_cast<std::size_t>(channels), {});
+  pyramids_.assign(static_cast<std::size_t>(channels), {});
+  ++revision_;
+  ++generation_;
 }
 
 void History::reserve(std::size_t n) {
@@ -18,10 +20,10 @@ void History::reserve(std::size_t n) {
 void History::append(double t_s, std::span<const float> values) {
   time_.push_back(t_s);
   for (std::size_t c = 0; c < channels_.size(); ++c) channels_[c].push_back(values[c]);
-  if (time_.size() % kBlock == 0) {
-    const std::size_t b = time_.size() / kBlock - 1;
-    for (std::size_t c = 0; c < channels_.size(); ++c) blocks_[c].push_back(summarizeBlock(channels_[c].data(), b));
-  }
+  // A pyramid block completes every kFanout samples; only then is there anything to summarise.
+  if (time_.size() % MinMaxPyramid::kFanout == 0)
+    for (std::size_t c = 0; c < channels_.size(); ++c) pyramids_[c].update(channels_[c].data(), time_.size());
+  ++revision_;
 }
 
 std::size_t History::nearest(double t_s) const {
@@ -36,7 +38,7 @@ std::size_t History::nearest(double t_s) const {
 std::size_t History::bytes() const {
   std::size_t b = time_.capacity() * sizeof(double);
   for (const auto& c : channels_) b += c.capacity() * sizeof(float);
-  for (const auto& c : blocks_) b += c.capacity() * sizeof(BlockSummary);
+  for (const auto& p : pyramids_) b += p.bytes();
   return b;
 }
 

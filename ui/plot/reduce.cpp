@@ -5,8 +5,110 @@
 
 namespace sd::ui {
 
+namespace {
+constexpr std::size_t F = MinMaxPyramid::kFanout;
+
+// Folds a later stretch into s (time order, strict comparisons: the first occurrence wins).
+void fold(BlockSummary& s, float vmin, std::uint32_t imin, float vmax, std::uint32_t imax) {
+  if (imin == BlockSummary::kNone) return;
+  if (s.imin == BlockSummary::kNone) {
+    s = {vmin, vmax, imin, imax};
+    return;
+  }
+  if (vmin < s.min) { s.min = vmin; s.imin = imin; }
+  if (vmax > s.max) { s.max = vmax; s.imax = imax; }
+}
+
+void foldSample(BlockSummary& s, const float* y, std::size_t k) {
+  if (std::isnan(y[k])) return;
+  const auto i = static_cast<std::uint32_t>(k);
+  fold(s, y[k], i, y[k], i);
+}
+
+// Min/max over samples [a, b): whole aligned blocks from the highest level that fits, samples at
+// the ragged ends; O(F x levels).
+BlockSummary minMax(const float* y, std::size_t a, std::size_t b, const MinMaxPyramid* p) {
+  BlockSummary s;
+  const int levels = p ? p->levels() : 0;
+  std::size_t k = a;
+  while (k < b) {
+    // The highest level whose block starts at k, fits in [k, b) and exists (shifts, not divisions:
+    // this loop is most of a whole-hour refresh).
+    int l = 0;
+    while (l < levels) {
+      const int shift = MinMaxPyramid::kFanoutBits * (l + 1);
+      const std::size_t size = std::size_t{1} << shift;
+      if ((k & (size - 1)) != 0 || k + size > b || (k >> shift) >= p->level(l + 1).size()) break;
+      ++l;
+    }
+    if (l == 0) {
+      foldSample(s, y, k);
+      ++k;
+    } else {
+      const int shift = MinMaxPyramid::kFanoutBits * l;
+      const BlockSummary& c = p->level(l)[k >> shift];
+      fold(s, c.min, c.imin, c.max, c.imax);
+      k += std::size_t{1} << shift;
+    }
+  }
+  return s;
+}
+
+// First index in [i, n) with t >= t_end (t sorted), searched from the guess g: a column's end is
+// close to where the mean sample spacing puts it, so this touches a few cache lines instead of the
+// ~20 scattered ones of a binary search over the whole hour.
+std::size_t gallop(const double* t, std::size_t i, std::size_t n, std::size_t g, double t_end) {
+  g = std::clamp(g, i, n);
+  std::size_t lo = g, hi = g;  // answer in (lo, hi]
+  if (g < n && t[g] < t_end) {
+    std::size_t step = 1;
+    hi = g + 1;
+    while (hi < n && t[hi] < t_end) {
+      lo = hi;
+      hi = std::min(n, hi + step);
+      step *= 2;
+    }
+    return static_cast<std::size_t>(std::lower_bound(t + lo, t + hi, t_end) - t);
+  }
+  std::size_t step = 1;
+  while (lo > i && t[lo - 1] >= t_end) {
+    hi = lo;
+    lo = lo > i + step ? lo - step : i;
+    step *= 2;
+  }
+  return static_cast<std::size_t>(std::lower_bound(t + lo, t + hi, t_end) - t);
+}
+}  // namespace
+
+void MinMaxPyramid::update(const float* y, std::size_t n) {
+  if (levels_.empty()) levels_.emplace_back();
+  while (levels_[0].size() < n / F) {
+    const std::size_t b = levels_[0].size();
+    BlockSummary s;
+    for (std::size_t k = b * F; k < (b + 1) * F; ++k) foldSample(s, y, k);
+    levels_[0].push_back(s);
+    // A completed group of F blocks completes one block of the level above.
+    for (std::size_t l = 0; levels_[l].size() % F == 0; ++l) {
+      if (l + 1 == levels_.size()) levels_.emplace_back();
+      BlockSummary up;
+      const std::size_t c0 = levels_[l].size() - F;
+      for (std::size_t c = c0; c < c0 + F; ++c) {
+        const BlockSummary& child = levels_[l][c];
+        fold(up, child.min, child.imin, child.max, child.imax);
+      }
+      levels_[l + 1].push_back(up);
+    }
+  }
+}
+
+std::size_t MinMaxPyramid::bytes() const {
+  std::size_t b = 0;
+  for (const auto& l : levels_) b += l.capacity() * sizeof(BlockSummary);
+  return b;
+}
+
 void reduceToColumns(const double* t, const float* y, std::size_t n, double t0, double t1, int columns,
-                     QList<QPointF>& out, YRange& visible, const std::vector<BlockSummary>* blocks) {
+                     QList<QPointF>& out, YRange& visible, const MinMaxPyramid* pyramid) {
   if (n == 0 || !(t1 > t0) || columns < 1) return;
   std::size_t i0 = static_cast<std::size_t>(std::lower_bound(t, t + n, t0) - t);
   std::size_t i1 = static_cast<std::size_t>(std::upper_bound(t, t + n, t1) - t);
@@ -23,76 +125,28 @@ void reduceToColumns(const double* t, const float* y, std::size_t n, double t0, 
     return;
   }
   const double w = (t1 - t0) / columns;
+  const double rate = static_cast<double>(i1 - 1 - i0) / std::max(1e-300, t[i1 - 1] - t[i0]);  // samples/s
   std::size_t i = i0;
   while (i < i1) {
     const double column_end = (std::floor(t[i] / w) + 1.0) * w;
-    const std::size_t j = static_cast<std::size_t>(std::lower_bound(t + i, t + i1, column_end) - t);
+    const double guess = static_cast<double>(i) + (column_end - t[i]) * rate;
+    const std::size_t j = gallop(t, i, i1, static_cast<std::size_t>(std::min(guess, static_cast<double>(i1))), column_end);
     const std::size_t end = std::max(j, i + 1);
-    std::size_t first = end, last = end, lo = end, hi = end;
-    auto scan = [&](std::size_t a, std::size_t b) {
-      for (std::size_t k = a; k < b; ++k) {
-        if (std::isnan(y[k])) continue;
-        if (first == end) first = lo = hi = k;
-        if (y[k] < y[lo]) lo = k;
-        if (y[k] > y[hi]) hi = k;
-        last = k;
-      }
-    };
-    const std::size_t b0 = (i + kBlock - 1) / kBlock, b1 = end / kBlock;
-    if (blocks && b1 > b0 + 1 && b1 <= blocks->size()) {
-      // Head samples, whole blocks by their summaries, tail samples. first/last come from the
-      // head/tail or the outermost valid block (scanned, it is at most kBlock samples).
-      scan(i, b0 * kBlock);
-      for (std::size_t b = b0; b < b1; ++b) {
-        const BlockSummary& s = (*blocks)[b];
-        if (s.imin == BlockSummary::kNone) continue;
-        if (first == end) {
-          scan(b * kBlock, (b + 1) * kBlock);
-          continue;
-        }
-        if (s.min < y[lo]) lo = s.imin;
-        if (s.max > y[hi]) hi = s.imax;
-      }
-      // The last valid sample: the tail, or else the last valid block's last valid sample.
-      const std::size_t keep_last = last;
-      last = end;
-      const std::size_t keep_first = first;
-      scan(b1 * kBlock, end);
-      if (last == end) {
-        for (std::size_t b = b1; b-- > b0;) {
-          if ((*blocks)[b].imin == BlockSummary::kNone) continue;
-          for (std::size_t k = (b + 1) * kBlock; k-- > b * kBlock;)
-            if (!std::isnan(y[k])) { last = k; break; }
-          break;
-        }
-        if (last == end) last = keep_last;
-      }
-      first = keep_first == end ? first : keep_first;
-    } else {
-      scan(i, end);
-    }
+    const BlockSummary s = minMax(y, i, end, pyramid);
+    const std::size_t begin = i;
     i = end;
-    if (first == end) continue;
+    if (s.imin == BlockSummary::kNone) continue;  // all NaN
+    // First and last valid samples: next to the column's ends unless a NaN stretch intervenes.
+    const std::size_t lo = s.imin, hi = s.imax;
+    std::size_t first = begin, last = end - 1;
+    while (std::isnan(y[first])) ++first;
+    while (std::isnan(y[last])) --last;
     const std::size_t a = std::min(lo, hi), b = std::max(lo, hi);
     emit(first);
     if (a != first) emit(a);
     if (b != a && b != first) emit(b);
     if (last != b && last != first) emit(last);
   }
-}
-
-BlockSummary summarizeBlock(const float* y, std::size_t b) {
-  BlockSummary s;
-  for (std::size_t k = b * kBlock; k < (b + 1) * kBlock; ++k) {
-    if (std::isnan(y[k])) continue;
-    if (s.imin == BlockSummary::kNone) {
-      s.min = s.max = y[k];
-      s.imin = s.imax = static_cast<std::uint32_t>(k);
-    }
-    if (y[k] < s.min) { s.min = y[k]; s.imin = static_cast<std::uint32_t>(k); }
-    if (y[k] > s.max) { s.max = y[k]; s.imax = static_cast<std::uint32_t>(k); }
-  }
-  return s;
 }
 
 }  // namespace sd::ui

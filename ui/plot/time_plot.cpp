@@ -3,17 +3,18 @@
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QGraphicsPathItem>
-#include <QGraphicsTextItem>
-#include <QLineSeries>
+#include <QFontMetricsF>
 #include <QLogValueAxis>
 #include <QMouseEvent>
 #include <QRubberBand>
 #include <QValueAxis>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 
 #include "ui/annotation_model.hpp"
 #include "ui/plot/reduce.hpp"
+#include "ui/plot/trace_layer.hpp"
 
 namespace sd::ui {
 
@@ -52,6 +53,114 @@ void styleAxis(QAbstractAxis* a, const QString& title) {
 }
 }  // namespace
 
+// The time axis under the plot area: grid lines, tick labels (%.6g, ticks on multiples of a round
+// step anchored at 0) and the title, painted with drawText. A QValueAxis re-creates and lays out an
+// HTML text item per label on every range change: 0.5 ms a plot a frame while the range follows
+// the data (measured).
+class TimeTicks : public QGraphicsItem {
+ public:
+  explicit TimeTicks(QGraphicsItem* parent) : QGraphicsItem(parent) { setAcceptedMouseButtons(Qt::NoButton); }
+  void setStyle(const QFont& font, const QColor& text, const QPen& grid) {
+    font_ = font;
+    text_ = text;
+    grid_ = grid;
+    grid_.setCosmetic(true);
+    update();
+  }
+  void setRange(const QRectF& area, double t0, double t1) {
+    if (area == area_ && t0 == t0_ && t1 == t1_) return;
+    if (area != area_) prepareGeometryChange();
+    area_ = area;
+    t0_ = t0;
+    t1_ = t1;
+    ticks_.clear();
+    const double step = niceStep(t1 - t0, 6);
+    for (double k = std::ceil(t0 / step); k * step <= t1; k += 1.0) {
+      const double t = k * step;
+      ticks_.push_back({area.left() + (t - t0) / (t1 - t0) * area.width(),
+                        QString::asprintf("%.6g", std::abs(t) < 1e-9 * step ? 0.0 : t)});
+    }
+    update();
+  }
+  QRectF boundingRect() const override { return area_.adjusted(-40, 0, 40, kBottom); }
+  void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
+    p->save();
+    p->setPen(grid_);
+    for (const Tick& t : ticks_) p->drawLine(QLineF(t.x, area_.top(), t.x, area_.bottom()));
+    p->setFont(font_);
+    p->setPen(text_);
+    for (const Tick& t : ticks_)
+      p->drawText(QRectF(t.x - 40, area_.bottom() + 2, 80, 14), Qt::AlignHCenter | Qt::AlignTop, t.label);
+    p->drawText(QRectF(area_.left(), area_.bottom() + 18, area_.width(), 16), Qt::AlignHCenter | Qt::AlignTop,
+                QStringLiteral("time [s]"));
+    p->restore();
+  }
+
+ private:
+  struct Tick {
+    double x;
+    QString label;
+  };
+  QRectF area_;
+  double t0_ = 0, t1_ = 0;
+  std::vector<Tick> ticks_;
+  QFont font_;
+  QColor text_;
+  QPen grid_;
+};
+
+// The readout line above the plot area: coloured squares and plain text, painted with drawText (a
+// QGraphicsTextItem re-parses and lays out HTML on every change, i.e. every frame while streaming).
+class ReadoutItem : public QGraphicsItem {
+ public:
+  struct Part {
+    QColor color;  // valid: a square of this colour before the text
+    QString text;
+  };
+  explicit ReadoutItem(QGraphicsItem* parent) : QGraphicsItem(parent) { setAcceptedMouseButtons(Qt::NoButton); }
+  void setStyle(const QFont& font, const QColor& text) {
+    font_ = font;
+    text_ = text;
+    update();
+  }
+  void setParts(std::vector<Part>&& parts, double width) {
+    if (width != width_) prepareGeometryChange();
+    width_ = width;
+    if (parts.size() == parts_.size() &&
+        std::equal(parts.begin(), parts.end(), parts_.begin(),
+                   [](const Part& a, const Part& b) { return a.color == b.color && a.text == b.text; }))
+      return;
+    parts_ = std::move(parts);
+    update();
+  }
+  QRectF boundingRect() const override { return QRectF(0, 0, width_, kTop); }
+  void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
+    p->save();
+    p->setClipRect(boundingRect());
+    p->setFont(font_);
+    const QFontMetricsF fm(font_);
+    const double base = 0.5 * (kTop + fm.ascent() - fm.descent());
+    double x = 4;
+    for (const Part& part : parts_) {
+      if (part.color.isValid()) {
+        const double side = std::round(0.7 * fm.ascent());
+        p->fillRect(QRectF(x, base - side, side, side), part.color);
+        x += side + 4;
+      }
+      p->setPen(text_);
+      p->drawText(QPointF(x, base), part.text);
+      x += fm.horizontalAdvance(part.text);
+    }
+    p->restore();
+  }
+
+ private:
+  QFont font_;
+  QColor text_;
+  double width_ = 0;
+  std::vector<Part> parts_;
+};
+
 TimePlot::TimePlot(TimeAxis* axis, const QString& y_title, const QString& unit, bool log_y, QWidget* parent)
     : QChartView(parent), axis_(axis), unit_(unit), log_y_(log_y) {
   auto* c = new QChart;
@@ -65,11 +174,8 @@ TimePlot::TimePlot(TimeAxis* axis, const QString& y_title, const QString& unit, 
   setMinimumSize(260, 140);
   setMouseTracking(true);
 
-  x_axis_ = new QValueAxis;
-  x_axis_->setTickType(QValueAxis::TicksDynamic);
-  x_axis_->setLabelFormat(QStringLiteral("%.6g"));
-  styleAxis(x_axis_, QStringLiteral("time [s]"));
-  c->addAxis(x_axis_, Qt::AlignBottom);
+  x_ticks_ = new TimeTicks(c);
+  x_ticks_->setZValue(40);  // with Qt's grid, below the traces
   if (log_y_) {
     auto* y = new QLogValueAxis;
     y->setLabelFormat(QStringLiteral("%g"));
@@ -85,18 +191,15 @@ TimePlot::TimePlot(TimeAxis* axis, const QString& y_title, const QString& unit, 
   styleAxis(y_axis_, y_title);
   c->addAxis(y_axis_, Qt::AlignLeft);
 
-  shade_ = new QGraphicsPathItem(c);
-  shade_->setPen(Qt::NoPen);
-  ranges_ = new QGraphicsPathItem(c);
-  ranges_->setPen(Qt::NoPen);
+  traces_ = new TraceLayer(c);
+  traces_->setZValue(50);  // above the grid, below the overlays
+  shade_ = new RectLayer(c);
+  ranges_ = new RectLayer(c);
   marks_ = new QGraphicsPathItem(c);
   cursor_line_ = new QGraphicsLineItem(c);
   cursor_line_->hide();
-  readout_ = new QGraphicsTextItem(c);
+  readout_ = new ReadoutItem(c);
   readout_->setPos(kLeft - 4, 0);
-  QFont rf = readout_->font();
-  rf.setPointSizeF(8.0);
-  readout_->setFont(rf);
   for (QGraphicsItem* i : {static_cast<QGraphicsItem*>(shade_), static_cast<QGraphicsItem*>(ranges_),
                            static_cast<QGraphicsItem*>(marks_), static_cast<QGraphicsItem*>(cursor_line_),
                            static_cast<QGraphicsItem*>(readout_)})
@@ -105,13 +208,9 @@ TimePlot::TimePlot(TimeAxis* axis, const QString& y_title, const QString& unit, 
 }
 
 void TimePlot::addSeries(const SeriesSpec& spec) {
-  auto* s = new QLineSeries;
-  s->setName(spec.name);
-  s->setPointsVisible(false);
-  chart()->addSeries(s);
-  s->attachAxis(x_axis_);
-  s->attachAxis(y_axis_);
-  series_.push_back({spec, s});
+  series_.push_back({spec, {}});
+  traces_->resize(series_.size());
+  have_drawn_ = false;
   applyPens();
 }
 
@@ -121,12 +220,11 @@ void TimePlot::setDark(bool dark) {
   chart()->legend()->hide();
   chart()->setBackgroundRoundness(0);
   const QColor fg = dark ? QColor(220, 220, 220) : QColor(30, 30, 30);
-  for (QAbstractAxis* a : {static_cast<QAbstractAxis*>(x_axis_), y_axis_}) {
-    styleAxis(a, a->titleText());
-    a->setLabelsColor(fg);
-    a->setTitleBrush(fg);
-  }
-  readout_->setDefaultTextColor(fg);
+  styleAxis(y_axis_, y_axis_->titleText());
+  y_axis_->setLabelsColor(fg);
+  y_axis_->setTitleBrush(fg);
+  x_ticks_->setStyle(y_axis_->labelsFont(), fg, y_axis_->gridLinePen());
+  readout_->setStyle(y_axis_->labelsFont(), fg);
   shade_->setBrush(dark ? QColor(90, 200, 120, 55) : QColor(40, 160, 80, 45));
   ranges_->setBrush(dark ? QColor(240, 180, 60, 45) : QColor(230, 150, 20, 40));
   marks_->setPen(QPen(dark ? QColor(255, 190, 70) : QColor(200, 110, 0), 1.0));
@@ -135,12 +233,13 @@ void TimePlot::setDark(bool dark) {
 }
 
 void TimePlot::applyPens() {
-  for (auto& b : series_) {
-    QPen p(b.spec.color, 1.0);
+  for (std::size_t i = 0; i < series_.size(); ++i) {
+    QPen p(series_[i].spec.color, 1.0);
     p.setCosmetic(true);
-    if (b.spec.dashed) p.setStyle(Qt::DashLine);
-    b.series->setPen(p);
+    if (series_[i].spec.dashed) p.setStyle(Qt::DashLine);
+    traces_->setPen(i, p);
   }
+  traces_->update();
 }
 
 void TimePlot::resizeEvent(QResizeEvent* e) {
@@ -161,30 +260,41 @@ double TimePlot::xAtTime(double t) const {
 
 void TimePlot::refresh() {
   const double t0 = axis_->start(), t1 = axis_->end();
-  const int columns = std::max(1, static_cast<int>(chart()->plotArea().width()));
+  const QRectF area = chart()->plotArea();
+  Key key{{}, t0, t1, area};
+  key.revisions.reserve(series_.size());
+  for (const auto& b : series_) key.revisions.push_back(b.spec.history->revision());
+  if (have_drawn_ && key == drawn_) {
+    placeOverlays();
+    updateReadout();
+    return;
+  }
+  drawn_ = std::move(key);
+  have_drawn_ = true;
+  const int columns = std::max(1, static_cast<int>(area.width()));
   YRange yr;
   last_points_ = 0;
-  QList<QPointF> pts;
   for (auto& b : series_) {
-    pts.clear();
+    b.points.clear();
     const History& h = *b.spec.history;
-    const auto& ch = h.channel(b.spec.channel);
     if (!h.empty())
-      reduceToColumns(h.time().data(), ch.data(), h.size(), t0, t1, columns, pts, yr, &h.blocks(b.spec.channel));
-    if (log_y_) {
-      for (QPointF& p : pts) p.setY(std::max(p.y(), 1e-9));
-    }
-    last_points_ += static_cast<int>(pts.size());
-    b.series->replace(pts);
+      reduceToColumns(h.time().data(), h.channel(b.spec.channel).data(), h.size(), t0, t1, columns, b.points, yr,
+                      &h.pyramid(b.spec.channel));
+    last_points_ += static_cast<int>(b.points.size());
   }
-  setRangeAndStep(x_axis_, t0, t1, niceStep(t1 - t0, 6));
+  x_ticks_->setRange(area, t0, t1);
   double lo = yr.valid ? yr.min : 0.0, hi = yr.valid ? yr.max : 1.0;
+  // The y range actually shown, for the pixel mapping below (log axes map log10 linearly).
+  double y_lo = 0.0, y_hi = 1.0;
   if (log_y_) {
     // At most six decades below the top: zeros (detector not yet running) must not stretch the axis.
     hi = std::max(hi, 1e-3);
     lo = std::max(lo, hi * 1e-6);
     hi = std::max(hi, lo * 10.0);
-    y_axis_->setRange(lo / 1.5, hi * 1.5);
+    auto* y = static_cast<QLogValueAxis*>(y_axis_);
+    if (!(y->min() == lo / 1.5 && y->max() == hi * 1.5)) y->setRange(lo / 1.5, hi * 1.5);
+    y_lo = std::log10(y->min());
+    y_hi = std::log10(y->max());
   } else {
     if (hi - lo < min_y_span_) {
       const double mid = 0.5 * (lo + hi);
@@ -200,7 +310,22 @@ void TimePlot::refresh() {
       const double pad = 0.06 * (hi - lo);
       setRangeAndStep(y, lo - pad, hi + pad, niceStep(hi - lo + 2 * pad, 4));
     }
+    y_lo = y->min();
+    y_hi = y->max();
   }
+  // Data to chart pixels, as Qt Charts maps its own series (XYDomain: linear in x and in y or log10 y).
+  const double sx = area.width() / (t1 - t0), sy = area.height() / (y_hi - y_lo);
+  traces_->setArea(area);
+  for (std::size_t i = 0; i < series_.size(); ++i) {
+    QPolygonF& line = traces_->line(i);
+    const QList<QPointF>& pts = series_[i].points;
+    line.resize(pts.size());
+    for (qsizetype k = 0; k < pts.size(); ++k) {
+      const double v = log_y_ ? std::log10(std::max(pts[k].y(), 1e-9)) : pts[k].y();
+      line[k] = QPointF(area.left() + (pts[k].x() - t0) * sx, area.bottom() - (v - y_lo) * sy);
+    }
+  }
+  traces_->update();
   placeOverlays();
   updateReadout();
 }
@@ -212,7 +337,9 @@ void TimePlot::placeOverlays() {
     const double x0 = std::max(a.left(), xAtTime(s0)), x1 = std::min(a.right(), xAtTime(s1));
     return QRectF(x0, a.top(), std::max(1.0, x1 - x0), a.height());
   };
-  QPainterPath shade;
+  shade_->setArea(a);
+  ranges_->setArea(a);
+  QList<QRectF> shade;
   if (stationary_) {
     // Intervals closer than a pixel merge into one rectangle: bounded work at any zoom.
     double open0 = 0, open1 = -1e300;
@@ -220,18 +347,19 @@ void TimePlot::placeOverlays() {
     for (const auto& [s0, s1] : *stationary_) {
       if (s1 < t0 || s0 > t1) continue;
       if (s0 - open1 <= px) { open1 = std::max(open1, s1); continue; }
-      if (open1 > open0) shade.addRect(rectFor(open0, open1));
+      if (open1 > open0) shade.append(rectFor(open0, open1));
       open0 = s0;
       open1 = s1;
     }
-    if (open1 > open0) shade.addRect(rectFor(open0, open1));
+    if (open1 > open0) shade.append(rectFor(open0, open1));
   }
-  shade_->setPath(shade);
-  QPainterPath marks, ranges;
+  shade_->setRects(std::move(shade));
+  QPainterPath marks;
+  QList<QRectF> ranges;
   if (annotations_) {
     for (const Annotation& an : annotations_->items()) {
       if (an.end_s < t0 || an.start_s > t1) continue;
-      if (an.isRange()) ranges.addRect(rectFor(an.start_s, an.end_s));
+      if (an.isRange()) ranges.append(rectFor(an.start_s, an.end_s));
       for (double t : {an.start_s, an.end_s}) {
         if (t < t0 || t > t1) continue;
         marks.moveTo(xAtTime(t), a.top());
@@ -239,8 +367,9 @@ void TimePlot::placeOverlays() {
       }
     }
   }
-  marks_->setPath(marks);
-  ranges_->setPath(ranges);
+  // An unchanged path is not set again: setPath schedules a repaint of the item.
+  if (marks != marks_->path()) marks_->setPath(marks);
+  ranges_->setRects(std::move(ranges));
   if (cursor_visible_ && cursor_t_ >= t0 && cursor_t_ <= t1) {
     cursor_line_->setLine(xAtTime(cursor_t_), a.top(), xAtTime(cursor_t_), a.bottom());
     cursor_line_->show();
@@ -250,8 +379,13 @@ void TimePlot::placeOverlays() {
 }
 
 void TimePlot::updateReadout() {
-  // At the cursor, or the newest values when there is no cursor.
-  QString html, plain;
+  // At the cursor, or the newest values when there is no cursor. readoutText() keeps the HTML
+  // entities of the extra readout (&sigma;, &nbsp;); the painted line shows the characters.
+  auto display = [](QString text) {
+    return text.replace(QStringLiteral("&nbsp;"), QStringLiteral(" ")).replace(QStringLiteral("&sigma;"), QString(QChar(0x03C3)));
+  };
+  std::vector<ReadoutItem::Part> parts;
+  QString plain;
   double t = cursor_t_;
   bool have_t = cursor_visible_;
   for (const auto& b : series_) {
@@ -263,19 +397,19 @@ void TimePlot::updateReadout() {
     }
     const float v = h.channel(b.spec.channel)[h.nearest(t)];
     const QString value = QString::number(static_cast<double>(v), 'f', 2);
-    html += QStringLiteral("<span style=\"color:%1\">&#9632;</span> %2 %3&nbsp;&nbsp; ")
-                .arg(b.spec.color.name(), b.spec.name, value);
+    parts.push_back({b.spec.color, b.spec.name + QLatin1Char(' ') + value + QStringLiteral("    ")});
     plain += b.spec.name + QLatin1Char(' ') + value + QLatin1Char(' ');
   }
   if (have_t) {
     const QString head = QStringLiteral("%1 s &nbsp;").arg(t, 0, 'f', 2);
     QString tail = unit_.isEmpty() ? QString() : QStringLiteral("[%1]").arg(unit_);
     if (extra_readout_) tail += QStringLiteral("&nbsp;&nbsp;") + extra_readout_(t);
-    html = head + html + tail;
+    parts.insert(parts.begin(), {QColor(), display(head)});
+    parts.push_back({QColor(), display(tail)});
     plain = head + plain + tail;
   }
   readout_text_ = plain;
-  readout_->setHtml(html);
+  readout_->setParts(std::move(parts), std::max(0.0, width() - kLeft + 4));
 }
 
 void TimePlot::setCursorTime(double t_s, bool visible) {

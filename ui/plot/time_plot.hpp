@@ -1,9 +1,13 @@
 #pragma once
-// A time-series plot on Qt Charts that draws from in-memory histories. Each refresh() reduces every
-// series to first/min/max/last per pixel column (reduce.hpp) and hands it over with ONE replace() per
-// series; axis ranges are set once per frame, by us. Antialiasing, animations and OpenGL are off
-// (see ../shared/notes/gui-and-threading.md). The plot area has fixed margins so the time axes of
-// stacked plots line up and label width changes never relayout the chart.
+// A time-series plot that draws from in-memory histories: Qt Charts draws the frame, axes and grid;
+// the traces are one QGraphicsItem (TraceLayer) of pixel polylines. Each refresh() reduces every
+// series to first/min/max/last per pixel column (reduce.hpp, O(pixels x levels) with the history's
+// min/max pyramid) and maps it to pixels once. A QLineSeries would instead rebuild a QPainterPath and
+// stroke its hover shape on every replace(): 60 % of a frame for 21 series (measured, docs/gui.md).
+// A refresh whose inputs (history revisions, time range, plot size) did not change skips the
+// reduction. Axis ranges are set once per frame, by us, only when they change. Antialiasing,
+// animations and OpenGL are off (see ../shared/notes/gui-and-threading.md). The plot area has fixed
+// margins so the time axes of stacked plots line up and label width changes never relayout the chart.
 //
 // Mouse: wheel zooms time about the cursor, left drag pans, right drag (or shift + left drag) zooms
 // to the band, double click shows everything. Zoom and pan act on the shared TimeAxis.
@@ -11,6 +15,7 @@
 #include <QChartView>
 #include <QColor>
 #include <QString>
+#include <cstdint>
 #include <functional>
 #include <utility>
 #include <vector>
@@ -21,14 +26,16 @@
 class QAbstractAxis;
 class QGraphicsLineItem;
 class QGraphicsPathItem;
-class QGraphicsTextItem;
-class QLineSeries;
 class QRubberBand;
 class QValueAxis;
 
 namespace sd::ui {
 
 class AnnotationModel;
+class ReadoutItem;
+class RectLayer;
+class TimeTicks;
+class TraceLayer;
 
 struct SeriesSpec {
   QString name;
@@ -62,7 +69,7 @@ class TimePlot : public QChartView {
   void setCursorTime(double t_s, bool visible);
   double cursorTime() const { return cursor_t_; }
   bool cursorVisible() const { return cursor_visible_; }
-  // Points handed to the chart in the last refresh (all series).
+  // Points drawn in the last refresh that reduced (all series).
   int lastPointCount() const { return last_points_; }
   const QString& readoutText() const { return readout_text_; }
 
@@ -80,7 +87,14 @@ class TimePlot : public QChartView {
  private:
   struct Bound {
     SeriesSpec spec;
-    QLineSeries* series;
+    QList<QPointF> points;  // reduced, data coordinates (reused between frames)
+  };
+  // What the traces were last reduced from: equal keys draw the same traces.
+  struct Key {
+    std::vector<std::uint64_t> revisions;
+    double t0 = 0, t1 = 0;
+    QRectF area;
+    bool operator==(const Key&) const = default;
   };
   double timeAtX(double x) const;
   double xAtTime(double t) const;
@@ -94,16 +108,19 @@ class TimePlot : public QChartView {
   bool dark_ = false;
   double min_y_span_ = 1e-6;
   std::vector<Bound> series_;
-  QValueAxis* x_axis_;
+  TraceLayer* traces_;
+  Key drawn_;
+  bool have_drawn_ = false;
+  TimeTicks* x_ticks_;  // the time axis: drawn by us (a Qt Charts axis relayouts HTML labels)
   QAbstractAxis* y_axis_;
   const Intervals* stationary_ = nullptr;
   const AnnotationModel* annotations_ = nullptr;
   std::function<QString(double)> extra_readout_;
-  QGraphicsPathItem* shade_;
+  RectLayer* shade_;
   QGraphicsPathItem* marks_;
-  QGraphicsPathItem* ranges_;
+  RectLayer* ranges_;
   QGraphicsLineItem* cursor_line_;
-  QGraphicsTextItem* readout_;
+  ReadoutItem* readout_;
   QString readout_text_;
   QRubberBand* band_ = nullptr;
   int press_x_ = 0;

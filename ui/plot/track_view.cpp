@@ -1,11 +1,12 @@
 #include "ui/plot/track_view.hpp"
 
 #include <QGraphicsLayout>
-#include <QLineSeries>
 #include <QScatterSeries>
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
+
+#include "ui/plot/trace_layer.hpp"
 
 namespace sd::ui {
 
@@ -29,7 +30,9 @@ TrackView::TrackView(const History* history, int north, int east, QWidget* paren
   setChart(c);
   setRenderHint(QPainter::Antialiasing, false);
   setMinimumSize(220, 200);
-  track_ = new QLineSeries;
+  track_ = new TraceLayer(c);
+  track_->resize(1);
+  track_->setZValue(50);  // above the grid
   start_ = new QScatterSeries;
   cursor_ = new QScatterSeries;
   start_->setMarkerSize(8);
@@ -42,8 +45,7 @@ TrackView::TrackView(const History* history, int north, int east, QWidget* paren
   }
   c->addAxis(x_, Qt::AlignBottom);
   c->addAxis(y_, Qt::AlignLeft);
-  for (QXYSeries* s : {static_cast<QXYSeries*>(track_), static_cast<QXYSeries*>(start_),
-                       static_cast<QXYSeries*>(cursor_)}) {
+  for (QXYSeries* s : {static_cast<QXYSeries*>(start_), static_cast<QXYSeries*>(cursor_)}) {
     c->addSeries(s);
     s->attachAxis(x_);
     s->attachAxis(y_);
@@ -68,7 +70,8 @@ void TrackView::setDark(bool dark) {
   y_->setTitleText(QStringLiteral("North [m]"));
   QPen p(dark ? QColor(100, 180, 255) : QColor(20, 90, 200), 1.0);
   p.setCosmetic(true);
-  track_->setPen(p);
+  track_->setPen(0, p);
+  track_->update();
   start_->setColor(QColor(40, 170, 70));
   start_->setBorderColor(Qt::transparent);
   cursor_->setColor(QColor(220, 60, 50));
@@ -82,22 +85,42 @@ void TrackView::resizeEvent(QResizeEvent* e) {
   refresh();
 }
 
+void TrackView::thin(std::size_t from, double min_step_m) {
+  const auto& n = history_->channel(north_);
+  const auto& e = history_->channel(east_);
+  for (std::size_t i = from; i < history_->size(); ++i) {
+    const double ni = n[i], ei = e[i];
+    if (thinned_.isEmpty() || std::abs(ni - last_n_) > min_step_m || std::abs(ei - last_e_) > min_step_m) {
+      thinned_.append(QPointF(ei, ni));
+      last_n_ = ni;
+      last_e_ = ei;
+    }
+  }
+}
+
 void TrackView::refresh() {
   const QRectF area = chart()->plotArea();
   const auto& n = history_->channel(north_);
   const auto& e = history_->channel(east_);
   const std::size_t count = history_->size();
-  double n0 = 0, n1 = 0, e0 = 0, e1 = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    n0 = std::min(n0, static_cast<double>(n[i]));
-    n1 = std::max(n1, static_cast<double>(n[i]));
-    e0 = std::min(e0, static_cast<double>(e[i]));
-    e1 = std::max(e1, static_cast<double>(e[i]));
+  if (generation_ != history_->generation() || count < scanned_) {
+    generation_ = history_->generation();
+    scanned_ = 0;
+    n0_ = n1_ = e0_ = e1_ = 0.0;
+    thinned_.clear();
   }
+  const std::size_t from = scanned_;
+  for (std::size_t i = from; i < count; ++i) {
+    n0_ = std::min(n0_, static_cast<double>(n[i]));
+    n1_ = std::max(n1_, static_cast<double>(n[i]));
+    e0_ = std::min(e0_, static_cast<double>(e[i]));
+    e1_ = std::max(e1_, static_cast<double>(e[i]));
+  }
+  scanned_ = count;
   // Equal scale: the larger of the two metres-per-pixel figures for both axes, centred on the data.
-  const double m_per_px = std::max({(n1 - n0) * 1.1 / area.height(), (e1 - e0) * 1.1 / area.width(),
+  const double m_per_px = std::max({(n1_ - n0_) * 1.1 / area.height(), (e1_ - e0_) * 1.1 / area.width(),
                                     2.0 / std::min(area.width(), area.height())});
-  const double nc = 0.5 * (n0 + n1), ec = 0.5 * (e0 + e1);
+  const double nc = 0.5 * (n0_ + n1_), ec = 0.5 * (e0_ + e1_);
   const double step = niceStep(std::min(area.width(), area.height()) * m_per_px);
   // Step before range when it grows, after when it shrinks: never a transient flood of tick labels.
   const bool grow = step > x_->tickInterval();
@@ -109,19 +132,29 @@ void TrackView::refresh() {
   y_->setRange(nc - 0.5 * area.height() * m_per_px, nc + 0.5 * area.height() * m_per_px);
   if (!grow)
     for (QValueAxis* a : {x_, y_}) a->setTickInterval(step);
-  QList<QPointF> pts;
+  // Half-pixel thinning; the kept points stay valid while the scale is within 2x of theirs (at most
+  // twice as dense as needed), else thin again from the start.
   const double min_step = 0.5 * m_per_px;
-  double last_n = 0, last_e = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    const double ni = n[i], ei = e[i];
-    if (i == 0 || i + 1 == count || std::abs(ni - last_n) > min_step || std::abs(ei - last_e) > min_step) {
-      pts.append(QPointF(ei, ni));
-      last_n = ni;
-      last_e = ei;
-    }
+  if (thinned_.isEmpty() || min_step < thin_step_m_ || min_step > 2.0 * thin_step_m_) {
+    thinned_.clear();
+    thin_step_m_ = min_step;
+    thin(0, min_step);
+  } else {
+    thin(from, thin_step_m_);
   }
-  last_points_ = static_cast<int>(pts.size());
-  track_->replace(pts);
+  // To pixels, plus the newest sample (always drawn, so the line reaches the cursor dot).
+  QPolygonF& line = track_->line(0);
+  line.clear();
+  const double x0 = x_->min(), y0 = y_->min(), s = 1.0 / m_per_px;
+  auto px = [&](double east, double north) {
+    return QPointF(area.left() + (east - x0) * s, area.bottom() - (north - y0) * s);
+  };
+  for (const QPointF& p : thinned_) line.append(px(p.x(), p.y()));
+  if (count > 0 && !(thinned_.back() == QPointF(e[count - 1], n[count - 1])))
+    line.append(px(e[count - 1], n[count - 1]));
+  track_->setArea(area);
+  track_->update();
+  last_points_ = static_cast<int>(line.size());
   start_->replace(count ? QList<QPointF>{QPointF(e[0], n[0])} : QList<QPointF>{});
   setCursorTime(cursor_t_, cursor_visible_);
 }

@@ -1,17 +1,23 @@
 #pragma once
-// Top-down N-E track on Qt Charts with equal metres per pixel on both axes (a square stays square).
-// The track is thinned to points at least half a pixel apart (keeps the shape at any length) and
-// handed over with one replace(). A dot marks the position at the cursor time.
+// Top-down N-E track with equal metres per pixel on both axes (a square stays square): Qt Charts
+// draws the axes, grid and the two dots, a TraceLayer the track. The track is thinned to points at
+// least half a pixel apart (keeps the shape at any length); extent and thinned points are kept up to
+// date incrementally, so a refresh with a few new samples costs those samples, not the whole run.
+// A dot marks the position at the cursor time.
 
 #include <QChartView>
+#include <QList>
+#include <QPointF>
+#include <cstdint>
 
 #include "ui/plot/history.hpp"
 
-class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
 
 namespace sd::ui {
+
+class TraceLayer;
 
 class TrackView : public QChartView {
   Q_OBJECT
@@ -27,13 +33,23 @@ class TrackView : public QChartView {
   void resizeEvent(QResizeEvent* e) override;
 
  private:
+  void thin(std::size_t from, double min_step_m);
+
   const History* history_;
   int north_, east_;
-  QLineSeries* track_;
+  TraceLayer* track_;
   QScatterSeries* start_;
   QScatterSeries* cursor_;
   QValueAxis* x_;
   QValueAxis* y_;
+  // Incremental state: samples [0, scanned_) of history generation generation_ are in the extent;
+  // thinned_ holds them thinned at thin_step_m_ (last_kept_: the last sample kept).
+  std::uint64_t generation_ = ~std::uint64_t{0};
+  std::size_t scanned_ = 0;
+  double n0_ = 0, n1_ = 0, e0_ = 0, e1_ = 0;
+  QList<QPointF> thinned_;  // (east, north) [m]
+  double thin_step_m_ = 0.0;
+  double last_n_ = 0, last_e_ = 0;
   double cursor_t_ = 0.0;
   bool cursor_visible_ = false;
   int last_points_ = 0;
