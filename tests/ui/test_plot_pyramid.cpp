@@ -4,6 +4,7 @@
 // polyline, nothing else is, for the whole range and zoomed/panned ranges, with and without the
 // min/max pyramid; the pyramid's blocks equal brute-force min/max, built at once or on append.
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -132,7 +133,8 @@ class PlotPyramidTest : public QObject {
       // Bounded: at most 4 points a column, plus the edge samples and lattice columns split by the
       // view's edges (one either side).
       QVERIFY(expected.size() <= 4 * (v.columns + 2) + 2);
-      if (expected.size() > 4 * v.columns) ++reduced_views;
+      const auto in_view = std::upper_bound(s.t.begin(), s.t.end(), v.t1) - std::lower_bound(s.t.begin(), s.t.end(), v.t0);
+      if (in_view > 4 * v.columns + 2) ++reduced_views;
     }
     // The views really exercise the reduction, not only the few-samples path (and vice versa).
     QVERIFY(reduced_views > 10);

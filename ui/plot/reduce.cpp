@@ -25,31 +25,40 @@ void foldSample(BlockSummary& s, const float* y, std::size_t k) {
   fold(s, y[k], i, y[k], i);
 }
 
-// Min/max over samples [a, b): whole aligned blocks from the highest level that fits, samples at
-// the ragged ends; O(F x levels).
+// Min/max over samples [a, b) in O(F x levels): up, finish each partial block of the next level
+// with blocks of the current one until aligned; then down, whole blocks of each level that fit.
+// k stays aligned to the current level's block size throughout.
 BlockSummary minMax(const float* y, std::size_t a, std::size_t b, const MinMaxPyramid* p) {
+  constexpr int kBits = MinMaxPyramid::kFanoutBits;
   BlockSummary s;
   const int levels = p ? p->levels() : 0;
-  std::size_t k = a;
-  while (k < b) {
-    // The highest level whose block starts at k, fits in [k, b) and exists (shifts, not divisions:
-    // this loop is most of a whole-hour refresh).
-    int l = 0;
-    while (l < levels) {
-      const int shift = MinMaxPyramid::kFanoutBits * (l + 1);
-      const std::size_t size = std::size_t{1} << shift;
-      if ((k & (size - 1)) != 0 || k + size > b || (k >> shift) >= p->level(l + 1).size()) break;
-      ++l;
-    }
+  auto avail = [&](int l, std::size_t k) { return l == 0 || (k >> (kBits * l)) < p->level(l).size(); };
+  auto take = [&](int l, std::size_t k) {
     if (l == 0) {
       foldSample(s, y, k);
-      ++k;
     } else {
-      const int shift = MinMaxPyramid::kFanoutBits * l;
-      const BlockSummary& c = p->level(l)[k >> shift];
+      const BlockSummary& c = p->level(l)[k >> (kBits * l)];
       fold(s, c.min, c.imin, c.max, c.imax);
-      k += std::size_t{1} << shift;
     }
+  };
+  std::size_t k = a;
+  int l = 0;
+  while (l < levels) {
+    const std::size_t size = std::size_t{1} << (kBits * l), up = size << kBits;
+    while ((k & (up - 1)) != 0 && k + size <= b && avail(l, k)) {
+      take(l, k);
+      k += size;
+    }
+    if ((k & (up - 1)) != 0 || k + up > b || !avail(l + 1, k)) break;
+    ++l;
+  }
+  for (;; --l) {
+    const std::size_t size = std::size_t{1} << (kBits * l);
+    while (k + size <= b && avail(l, k)) {
+      take(l, k);
+      k += size;
+    }
+    if (l == 0) break;
   }
   return s;
 }

@@ -225,8 +225,8 @@ void TimePlot::setDark(bool dark) {
   y_axis_->setTitleBrush(fg);
   x_ticks_->setStyle(y_axis_->labelsFont(), fg, y_axis_->gridLinePen());
   readout_->setStyle(y_axis_->labelsFont(), fg);
-  shade_->setBrush(dark ? QColor(90, 200, 120, 55) : QColor(40, 160, 80, 45));
-  ranges_->setBrush(dark ? QColor(240, 180, 60, 45) : QColor(230, 150, 20, 40));
+  shade_->setColor(dark ? QColor(90, 200, 120, 55) : QColor(40, 160, 80, 45));
+  ranges_->setColor(dark ? QColor(240, 180, 60, 45) : QColor(230, 150, 20, 40));
   marks_->setPen(QPen(dark ? QColor(255, 190, 70) : QColor(200, 110, 0), 1.0));
   cursor_line_->setPen(QPen(dark ? QColor(200, 200, 200) : QColor(90, 90, 90), 1.0, Qt::DashLine));
   applyPens();
@@ -335,11 +335,11 @@ void TimePlot::placeOverlays() {
   const double t0 = axis_->start(), t1 = axis_->end();
   auto rectFor = [&](double s0, double s1) {
     const double x0 = std::max(a.left(), xAtTime(s0)), x1 = std::min(a.right(), xAtTime(s1));
-    return QRectF(x0, a.top(), std::max(1.0, x1 - x0), a.height());
+    return std::pair<double, double>(x0, std::max(x0 + 1.0, x1));
   };
   shade_->setArea(a);
   ranges_->setArea(a);
-  QList<QRectF> shade;
+  std::vector<std::pair<double, double>> shade;
   if (stationary_) {
     // Intervals closer than a pixel merge into one rectangle: bounded work at any zoom.
     double open0 = 0, open1 = -1e300;
@@ -347,19 +347,19 @@ void TimePlot::placeOverlays() {
     for (const auto& [s0, s1] : *stationary_) {
       if (s1 < t0 || s0 > t1) continue;
       if (s0 - open1 <= px) { open1 = std::max(open1, s1); continue; }
-      if (open1 > open0) shade.append(rectFor(open0, open1));
+      if (open1 > open0) shade.push_back(rectFor(open0, open1));
       open0 = s0;
       open1 = s1;
     }
-    if (open1 > open0) shade.append(rectFor(open0, open1));
+    if (open1 > open0) shade.push_back(rectFor(open0, open1));
   }
-  shade_->setRects(std::move(shade));
+  shade_->setSpans(std::move(shade));
   QPainterPath marks;
-  QList<QRectF> ranges;
+  std::vector<std::pair<double, double>> ranges;
   if (annotations_) {
     for (const Annotation& an : annotations_->items()) {
       if (an.end_s < t0 || an.start_s > t1) continue;
-      if (an.isRange()) ranges.append(rectFor(an.start_s, an.end_s));
+      if (an.isRange()) ranges.push_back(rectFor(an.start_s, an.end_s));
       for (double t : {an.start_s, an.end_s}) {
         if (t < t0 || t > t1) continue;
         marks.moveTo(xAtTime(t), a.top());
@@ -369,7 +369,7 @@ void TimePlot::placeOverlays() {
   }
   // An unchanged path is not set again: setPath schedules a repaint of the item.
   if (marks != marks_->path()) marks_->setPath(marks);
-  ranges_->setRects(std::move(ranges));
+  ranges_->setSpans(std::move(ranges));
   if (cursor_visible_ && cursor_t_ >= t0 && cursor_t_ <= t1) {
     cursor_line_->setLine(xAtTime(cursor_t_), a.top(), xAtTime(cursor_t_), a.bottom());
     cursor_line_->show();

@@ -3,16 +3,19 @@
 // their traces instead of QLineSeries, which rebuilds a QPainterPath and strokes a hover shape of the
 // whole line on every replace() (most of a frame's cost, docs/gui.md). Painting is drawPolyline with
 // a cosmetic 1 px pen and no antialiasing (the raster engine's cosmetic stroker). Header only.
-// RectLayer: filled axis-aligned rectangles (stationary shading, annotation ranges). A QPainterPath
-// of many rectangles goes through the general scan converter, whose per-scanline cell list makes
-// 160 tall rectangles cost ~15 ms (measured); fillRect blends spans directly.
+// RectLayer: full-height shaded spans (stationary shading, annotation ranges). A QPainterPath of many
+// rectangles goes through the general scan converter, whose per-scanline cell list made 160 tall
+// rectangles cost ~15 ms a frame (measured); here they are one image row stretched to the area.
 
 #include <QGraphicsItem>
 #include <QPainter>
+#include <QImage>
 #include <QList>
 #include <QPen>
 #include <utility>
 #include <QPolygonF>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace sd::ui {
@@ -65,29 +68,42 @@ class RectLayer : public QGraphicsItem {
     if (area == area_) return;
     prepareGeometryChange();
     area_ = area;
+    rebuild();
   }
-  void setBrush(const QBrush& brush) {
-    brush_ = brush;
-    update();
+  void setColor(const QColor& color) {
+    color_ = color;
+    rebuild();
   }
-  // Repaints only when the rectangles changed.
-  void setRects(QList<QRectF>&& rects) {
-    if (rects == rects_) return;
-    rects_ = std::move(rects);
-    update();
+  // Spans [x0, x1) in chart pixels, each the plot area's full height. Repaints only on a change.
+  void setSpans(std::vector<std::pair<double, double>>&& spans) {
+    if (spans == spans_) return;
+    spans_ = std::move(spans);
+    rebuild();
   }
   QRectF boundingRect() const override { return area_; }
   void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
-    p->save();
-    p->setClipRect(area_);
-    for (const QRectF& r : rects_) p->fillRect(r, brush_);
-    p->restore();
+    if (spans_.empty()) return;
+    p->drawImage(area_, strip_);
   }
 
  private:
+  // Full-height spans are one row of pixels stretched to the plot area: one image blit, however
+  // many intervals (a fillRect per interval pays per-call overhead, a path the scan converter).
+  void rebuild() {
+    const int w = std::max(1, static_cast<int>(std::lround(area_.width())));
+    if (strip_.width() != w) strip_ = QImage(w, 1, QImage::Format_ARGB32_Premultiplied);
+    strip_.fill(Qt::transparent);
+    for (const auto& [x0, x1] : spans_) {
+      const int c0 = std::clamp(static_cast<int>(std::floor(x0 - area_.left() + 0.5)), 0, w - 1);
+      const int c1 = std::clamp(static_cast<int>(std::floor(x1 - area_.left() + 0.5)), c0 + 1, w);
+      for (int c = c0; c < c1; ++c) strip_.setPixelColor(c, 0, color_);
+    }
+    update();
+  }
   QRectF area_;
-  QBrush brush_;
-  QList<QRectF> rects_;
+  QColor color_;
+  std::vector<std::pair<double, double>> spans_;
+  QImage strip_;
 };
 
 }  // namespace sd::ui
