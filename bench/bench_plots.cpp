@@ -8,6 +8,7 @@
 //   strapdown_bench_plots --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <time.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -84,6 +85,12 @@ struct Fixture {
     return static_cast<double>(win->session()->nav().bytes() + win->session()->raw().bytes()) / 1e6;
   }
 };
+
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 
 double peakRssMB() {
   rusage u{};
@@ -192,7 +199,9 @@ BENCHMARK(BM_FrameStreamingGrabWindow)->Unit(benchmark::kMillisecond)->MinTime(2
 // Event-loop stall while streaming: the real event loop runs for 10 s; a 20 ms timer appends the
 // samples due at 207 Hz (the live controller's batch rate), the window's own 33 ms frame timer
 // redraws, the offscreen backing store paints. A 1 ms precise timer records the gap between its
-// firings: the longest the loop was busy. Counters: max and p99 gap [ms], frames painted.
+// firings: the longest the loop was away. On a shared machine most of a long wall-clock gap is the
+// thread waiting for a core, so each gap's thread CPU time is recorded too: the loop's own work.
+// Counters: max and p99 gap [ms], wall and CPU; plot repaints a second.
 class PaintCounter : public QObject {
  public:
   int paints = 0;
@@ -206,12 +215,13 @@ void BM_StreamStall(benchmark::State& state) {
   Fixture& f = fixture();
   f.win->timeAxis()->showAll();
   constexpr int kRun_ms = 10000;
-  std::vector<double> gaps_ms;
+  std::vector<double> gaps_ms, cpu_gaps_ms;
   int paints = 0;
   for (auto _ : state) {
     PaintCounter counter;
     f.win->plots().front()->viewport()->installEventFilter(&counter);
     gaps_ms.clear();
+    cpu_gaps_ms.clear();
     QElapsedTimer clock;
     clock.start();
     const std::size_t first = f.next;
@@ -225,10 +235,14 @@ void BM_StreamStall(benchmark::State& state) {
     tick.setTimerType(Qt::PreciseTimer);
     tick.setInterval(1);
     qint64 last_ns = clock.nsecsElapsed();
+    double last_cpu_ms = threadCpuMs();
     QObject::connect(&tick, &QTimer::timeout, [&] {
       const qint64 now = clock.nsecsElapsed();
+      const double cpu = threadCpuMs();
       gaps_ms.push_back(static_cast<double>(now - last_ns) * 1e-6);
+      cpu_gaps_ms.push_back(cpu - last_cpu_ms);
       last_ns = now;
+      last_cpu_ms = cpu;
     });
     feed.start();
     tick.start();
@@ -240,9 +254,13 @@ void BM_StreamStall(benchmark::State& state) {
     f.win->plots().front()->viewport()->removeEventFilter(&counter);
     paints = counter.paints;
   }
-  std::sort(gaps_ms.begin(), gaps_ms.end());
-  state.counters["max_gap_ms"] = gaps_ms.empty() ? 0.0 : gaps_ms.back();
-  state.counters["p99_gap_ms"] = gaps_ms.empty() ? 0.0 : gaps_ms[gaps_ms.size() * 99 / 100];
+  auto stats = [&](std::vector<double>& g, const char* max_name, const char* p99_name) {
+    std::sort(g.begin(), g.end());
+    state.counters[max_name] = g.empty() ? 0.0 : g.back();
+    state.counters[p99_name] = g.empty() ? 0.0 : g[g.size() * 99 / 100];
+  };
+  stats(gaps_ms, "max_gap_ms", "p99_gap_ms");
+  stats(cpu_gaps_ms, "max_gap_cpu_ms", "p99_gap_cpu_ms");
   state.counters["paints_per_s"] = paints / (kRun_ms * 1e-3);
   memoryCounters(state, f);
 }

@@ -90,8 +90,8 @@ class TimeTicks : public QGraphicsItem {
     p->setFont(font_);
     p->setPen(text_);
     for (const Tick& t : ticks_)
-      p->drawText(QRectF(t.x - 40, area_.bottom() + 2, 80, 14), Qt::AlignHCenter | Qt::AlignTop, t.label);
-    p->drawText(QRectF(area_.left(), area_.bottom() + 18, area_.width(), 16), Qt::AlignHCenter | Qt::AlignTop,
+      p->drawText(QRectF(t.x - 40, area_.bottom() + 5, 80, 14), Qt::AlignHCenter | Qt::AlignTop, t.label);
+    p->drawText(QRectF(area_.left(), area_.bottom() + 21, area_.width(), 16), Qt::AlignHCenter | Qt::AlignTop,
                 QStringLiteral("time [s]"));
     p->restore();
   }

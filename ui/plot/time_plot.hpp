@@ -3,7 +3,7 @@
 // the traces are one QGraphicsItem (TraceLayer) of pixel polylines. Each refresh() reduces every
 // series to first/min/max/last per pixel column (reduce.hpp, O(pixels x levels) with the history's
 // min/max pyramid) and maps it to pixels once. A QLineSeries would instead rebuild a QPainterPath and
-// stroke its hover shape on every replace(): 60 % of a frame for 21 series (measured, docs/gui.md).
+// stroke its hover shape on every replace(): a third of a frame for 21 series (measured, docs/gui.md).
 // A refresh whose inputs (history revisions, time range, plot size) did not change skips the
 // reduction. Axis ranges are set once per frame, by us, only when they change. Antialiasing,
 // animations and OpenGL are off (see ../shared/notes/gui-and-threading.md). The plot area has fixed
