@@ -18,13 +18,14 @@ include(StrapdownWarnings)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 if(STRAPDOWN_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Svg Test)
   set(CMAKE_AUTOMOC ON)
 endif()
 
 add_subdirectory(core)
 if(STRAPDOWN_BUILD_GUI)
   add_subdirectory(ui)
+  add_subdirectory(report)  # before app: the CLI links strapdown_report when it exists
 endif()
 add_subdirectory(app)
 

@@ -7,6 +7,10 @@ target_link_libraries(strapdown_cli PUBLIC strapdown::core)
 if(TARGET strapdown_live)
   target_link_libraries(strapdown_cli PUBLIC strapdown_live)
 endif()
+# export --pdf/--png/--svg (defines STRAPDOWN_HAVE_REPORT); without Qt those options say so.
+if(TARGET strapdown_report)
+  target_link_libraries(strapdown_cli PUBLIC strapdown_report)
+endif()
 strapdown_warnings(strapdown_cli)
 
 add_executable(strapdown cli/main.cpp)

@@ -40,6 +40,8 @@ examples:
   strapdown align lasergyro_increments.txt --init-lla 34.246048,108.909664,380 --window 600:900
   strapdown align lasergyro_increments.txt --init-lla 34.246048,108.909664,380 --auto --json
   strapdown align cart.txt --init-lla 40.752169,-89.672332,250 --init-rpy 0,0,12.5 --window 0:1
+
+exit codes: 0 done, 1 unreadable input or no usable still window, 2 usage error.
 )";
 
 std::vector<double> parseTimes(const std::string& text) {

@@ -30,6 +30,8 @@ options:
 examples:
   strapdown allan rest_3h.txt --output allan.csv
   strapdown allan rest_3h.txt --terms N,B,K
+
+exit codes: 0 done, 1 unreadable input, a record too short or an unwritable output, 2 usage error.
 )";
 
 unsigned parseTerms(const std::string& text) {

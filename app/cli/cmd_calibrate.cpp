@@ -28,6 +28,8 @@ options:
 examples:
   strapdown calibrate tumble.txt --init-lla 40.752169,-89.672332,250
   strapdown calibrate tumble.txt --g 9.80311 --detector-window 50 --min-pose 3
+
+exit codes: 0 done, 1 unreadable input or too few static poses, 2 usage error.
 )";
 
 int runCalibrate(const std::vector<std::string>& argv, Io io) {

@@ -33,6 +33,9 @@ examples:
   strapdown convert log.txt --format csv --columns "t [ms],gx [deg/s],gy [deg/s],gz [deg/s],ax [g],ay [g],az [g]" \
       --output -
   strapdown convert samples.csv --to dmu --output replay.dmu
+
+exit codes: 0 done, 1 unreadable input (or --on-error stop hit) or unwritable output, 2 usage error
+(unknown format or option).
 )";
 
 int runConvert(const std::vector<std::string>& argv, Io io) {

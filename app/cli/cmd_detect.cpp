@@ -30,6 +30,8 @@ examples:
   strapdown detect lasergyro_increments.txt --output flags.csv
   strapdown detect lasergyro_increments.txt --detector glrt --detector-window 50 --rest 600:700
   strapdown detect cart.txt --detector seed --capture 200 --capture-from 2
+
+exit codes: 0 done, 1 unreadable input, no bias capture window or unwritable output, 2 usage error.
 )";
 
 int runDetect(const std::vector<std::string>& argv, Io io) {

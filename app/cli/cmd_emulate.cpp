@@ -45,6 +45,9 @@ const char* kExamples = R"(
 examples:
   strapdown emulate --input meter_x_1_back.txt --loop
   strapdown emulate --input run.dmu --format dmu --link /tmp/imu0 --baud 38400
+
+exit codes: 0 done (input ended, --max-seconds or Ctrl-C), 1 unreadable input, 2 usage error,
+3 no pseudo-terminal could be created (a failed --link is only reported).
 )";
 
 std::atomic<bool> g_stop{false};

@@ -13,8 +13,11 @@
 #include "app/cli/aiding_options.hpp"
 #include "app/cli/args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/export_outputs.hpp"
+#include "app/cli/initial_state_options.hpp"
 #include "app/cli/input_options.hpp"
 #include "core/io/export_run.hpp"
+#include "core/io/export_track.hpp"
 #include "core/io/reader_factory.hpp"
 #include "core/io/run_format.hpp"
 #include "core/io/run_reader.hpp"
@@ -26,10 +29,13 @@
 namespace sd::cli {
 
 namespace {
-const char* kHelp = R"(usage: strapdown export RUN|FILE --csv OUT.csv [options]
+const char* kHelp = R"(usage: strapdown export RUN|FILE OUTPUTS... [options]
+  OUTPUTS: any of --csv OUT.csv, --json META.json, --pdf REPORT.pdf, --png DIR, --svg DIR,
+           --kml TRACK.kml, --gpx TRACK.gpx (at least one)
 
-Processes a recorded run folder (or any IMU file `strapdown process` reads) through the pipeline and
-writes one CSV row per input sample, at the original timestamps (no resampling). A commented header
+Processes a recorded run folder (or any IMU file `strapdown process` reads) through the pipeline once
+and writes every output asked for from the same solution and the same --from/--to range. The CSV has
+one row per input sample, at the original timestamps (no resampling). A commented header
 ('# ') lists the software version, the input, the settings, the initial state and the run's metadata
 (device, decoder, calibration, thresholds, counters, annotations). Columns (units in every name):
   host_time_s (runs only), time_s (device time), dt_s, lat_deg, lon_deg, height_m,
@@ -39,9 +45,16 @@ writes one CSV row per input sample, at the original timestamps (no resampling).
   gyro_x_rad_s .. gyro_z_rad_s, accel_x_m_s2 .. accel_z_m_s2 (specific force), temperature_c,
   event (annotation labels: a marker on its nearest sample, a range on every sample inside it)
 
+outputs:
+  --csv FILE           the annotated CSV ('-' for stdout)
+  --json FILE          the run's metadata and annotations (run.json as the run keeps it)
+  --pdf FILE           a report: summary table, attitude / velocity / position / north-east track
+                       plots with the annotations drawn, calibration, detector settings, error budget
+                       and health counters (needs the Qt build; runs headless)
+  --png DIR, --svg DIR the report's plots as DIR/attitude, velocity, position, track .png or .svg
+  --kml FILE, --gpx FILE  the track (one point per 0.1 s) with the annotations as placemarks/waypoints
+
 options:
-  --csv FILE           the CSV to write ('-' for stdout; required)
-  --json FILE          also write the run's metadata and annotations (run.json as the run keeps it)
   --from T0, --to T1   only rows with device time_s in [T0, T1] s (the whole run is still processed)
   --columns LIST       comma-separated column names from the list above, in the order wanted
   --init-lla LAT,LON,H start position, degrees and metres (default: the run's "initial"; required
@@ -61,8 +74,10 @@ examples:
   strapdown export runs/cart --csv stops.csv --aiding zupt+nhc --smooth --from 30 --to 90 \
       --columns time_s,lat_deg,lon_deg,vel_n_m_s,vel_e_m_s,stationary_flag,event
   strapdown export imu2_increments.txt --format increments --init-lla -32.83,-68.79,700 --csv out.csv
+  strapdown export runs/cart --aiding zupt+nhc --pdf cart_report.pdf --png plots --kml cart.kml
 
-exit codes: 0 done, 1 unreadable input or unwritable output, 2 usage error.
+exit codes: 0 done, 1 unreadable input or unwritable output (or no sample in the time range),
+2 usage error (unknown option or column, bad --from/--to, no output asked for, --pdf without Qt).
 )";
 
 std::string num(double v) {
@@ -83,8 +98,9 @@ bool copyFile(const std::string& from, const std::string& to, std::string& error
 }
 
 int runExport(const std::vector<std::string>& argv, Io io) {
-  std::set<std::string> valued = withInputOptions({"csv", "json", "from", "to", "init-lla", "init-vel", "init-rpy",
-                                                   "gravity", "aiding", "imu", "rest-capture-s", "input-columns"});
+  std::set<std::string> valued =
+      withInputOptions({"csv", "json", "pdf", "png", "svg", "kml", "gpx", "from", "to", "init-lla", "init-vel",
+                        "init-rpy", "gravity", "aiding", "imu", "rest-capture-s", "input-columns"});
   const Args args(argv, valued, {"help", "height-hold", "smooth"});
   if (args.flag("help")) {
     io.out << kHelp << '\n' << kInputOptionsHelp;
@@ -92,7 +108,17 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   }
   if (args.positional().size() != 1) throw UsageError("expected exactly one RUN folder or FILE");
   const std::string input = args.positional()[0];
-  const std::string csv_path = args.required("csv");
+  const std::optional<std::string> csv_path = args.value("csv");
+  const auto pdf_path = args.value("pdf"), png_dir = args.value("png"), svg_dir = args.value("svg");
+  const auto kml_path = args.value("kml"), gpx_path = args.value("gpx");
+  const bool want_report = pdf_path || png_dir || svg_dir;
+  const bool want_track = kml_path || gpx_path;
+  if (!csv_path && !args.has("json") && !want_report && !want_track) {
+    throw UsageError("nothing to write: give at least one of --csv, --json, --pdf, --png, --svg, --kml, --gpx");
+  }
+#ifndef STRAPDOWN_HAVE_REPORT
+  if (want_report) throw UsageError("--pdf, --png and --svg need the Qt build of strapdown (built without Qt)");
+#endif
   const double from_s = args.has("from") ? parseNumber(*args.value("from"), "--from") : -std::numeric_limits<double>::infinity();
   const double to_s = args.has("to") ? parseNumber(*args.value("to"), "--to") : std::numeric_limits<double>::infinity();
   if (std::isnan(from_s) || std::isnan(to_s) || !(from_s <= to_s)) throw UsageError("--from must not be after --to");
@@ -123,30 +149,22 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     io.err << "strapdown export: " << error << '\n';
     return kExitInput;
   }
-  double lla[3] = {meta.lat_deg, meta.lon_deg, meta.height_m};
-  double vel[3] = {meta.vel_n_m_s[0], meta.vel_n_m_s[1], meta.vel_n_m_s[2]};
-  double rpy[3] = {meta.roll_deg, meta.pitch_deg, meta.yaw_deg};
-  if (args.has("init-lla")) {
-    const auto v = args.numberList("init-lla", 3);
-    for (int k = 0; k < 3; ++k) lla[k] = v[static_cast<std::size_t>(k)];
-  } else if (!meta.has_initial) {
-    throw UsageError(is_run ? "--init-lla is needed: " + meta_path + " has no initial position"
-                            : "--init-lla is needed for a file (only run folders carry a start position)");
+  InitialStateDeg init;
+  const double meta_lla[3] = {meta.lat_deg, meta.lon_deg, meta.height_m};
+  const double meta_rpy[3] = {meta.roll_deg, meta.pitch_deg, meta.yaw_deg};
+  for (int k = 0; k < 3; ++k) {
+    init.lla[k] = meta_lla[k];
+    init.vel[k] = meta.vel_n_m_s[k];
+    init.rpy[k] = meta_rpy[k];
   }
-  if (std::abs(lla[0]) > 90.0) throw UsageError("--init-lla: latitude must be within [-90, 90] deg");
-  if (args.has("init-vel")) {
-    const auto v = args.numberList("init-vel", 3);
-    for (int k = 0; k < 3; ++k) vel[k] = v[static_cast<std::size_t>(k)];
-  }
-  if (args.has("init-rpy")) {
-    const auto v = args.numberList("init-rpy", 3);
-    for (int k = 0; k < 3; ++k) rpy[k] = v[static_cast<std::size_t>(k)];
-  }
-  options.initial.lat_rad = units::degToRad(lla[0]);
-  options.initial.lon_rad = units::degToRad(lla[1]);
-  options.initial.height_m = lla[2];
-  options.initial.vel_n_m_s = {vel[0], vel[1], vel[2]};
-  options.initial.setAttitude({units::degToRad(rpy[0]), units::degToRad(rpy[1]), units::degToRad(rpy[2])});
+  init = initialStateFrom(args, init,
+                          meta.has_initial ? ""
+                          : is_run         ? "--init-lla is needed: " + meta_path + " has no initial position"
+                                           : "--init-lla is needed for a file (only run folders carry a start position)");
+  applyInitialState(init, options.initial);
+  const double* lla = init.lla;
+  const double* vel = init.vel;
+  const double* rpy = init.rpy;
 
   auto open = [&]() -> std::unique_ptr<SampleReader> {
     if (is_run) {
@@ -162,6 +180,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
 
   // First pass: the sample times, so instant markers can go to their nearest sample.
   std::vector<double> times;
+  std::vector<ImuSample> rest;  // the still start, for the report's error budget
   {
     auto reader = open();
     if (!reader) {
@@ -170,7 +189,9 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     }
     ImuSample s;
     while (reader->next(s)) {
-      if (s.dt_s > 0.0) times.push_back(s.time_s);  // the Pipeline ignores the others
+      if (!(s.dt_s > 0.0)) continue;  // the Pipeline ignores the others
+      times.push_back(s.time_s);
+      if (want_report && s.time_s - times.front() < options.rest_capture_s) rest.push_back(s);
     }
   }
   if (times.empty()) {
@@ -191,11 +212,12 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   } else {
     columns = defaultExportColumns(is_run, aided);
   }
-  ExportCsvWriter writer(csv_path, columns);
-  if (!writer.ok()) {
-    if (writer.error().rfind("unknown column", 0) == 0 || writer.error() == "no columns to write") {
-      throw UsageError("--columns: " + writer.error());
-    }
+  // Without --csv the writer only validates --columns (it opens nothing for an empty path).
+  ExportCsvWriter writer(csv_path.value_or(""), columns);
+  if (writer.error().rfind("unknown column", 0) == 0 || writer.error() == "no columns to write") {
+    throw UsageError("--columns: " + writer.error());
+  }
+  if (csv_path && !writer.ok()) {
     io.err << "strapdown export: " << writer.error() << '\n';
     return kExitInput;
   }
@@ -225,7 +247,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
       comments.push_back("annotation = " + num(a.start_s) + (a.end_s > a.start_s ? ".." + num(a.end_s) : "") + " s: " + a.label);
     }
   }
-  writer.writeHeader(comments);
+  if (csv_path) writer.writeHeader(comments);
 
   if (const auto json = args.value("json")) {
     bool ok = true;
@@ -234,7 +256,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     } else {
       std::ofstream out(*json, std::ios::binary);
       out << "{\n  \"format\": \"strapdown-export\",\n  \"software_version\": \"" << STRAPDOWN_VERSION
-          << "\",\n  \"source_file\": " << jsonToText(JsonValue{JsonValue::Type::String, false, 0.0, input, {}, {}})
+          << "\",\n  \"source_file\": " << jsonQuote(input)
           << ",\n  \"initial\": {\"lat_deg\": " << num(lla[0]) << ", \"lon_deg\": " << num(lla[1]) << ", \"height_m\": "
           << num(lla[2]) << ", \"vel_n_m_s\": [" << num(vel[0]) << ", " << num(vel[1]) << ", " << num(vel[2])
           << "], \"roll_deg\": " << num(rpy[0]) << ", \"pitch_deg\": " << num(rpy[1]) << ", \"yaw_deg\": " << num(rpy[2])
@@ -264,9 +286,11 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   std::vector<PipelineOutput> kept;  // for the smoother: the initial output first
   std::unique_ptr<Pipeline> pipeline;
   std::uint64_t rows = 0;
+  ExportExtras extras;
   auto emitRow = [&](const Pending& p, const PipelineOutput& o) {
     if (p.sample.time_s < from_s || p.sample.time_s > to_s) return;
-    writer.write({&p.sample, p.host_time_s, &o, &events[p.index]});
+    if (csv_path) writer.write({&p.sample, p.host_time_s, &o, &events[p.index]});
+    extras.add(o, pipeline->options().initial, want_report, want_track);
     ++rows;
   };
   auto take = [&](const std::vector<PipelineOutput>& outs) {
@@ -301,7 +325,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     for (std::size_t i = 0; i < kept_samples.size(); ++i) emitRow(kept_samples[i], kept[i + 1]);
   }
   printReaderMessages(io.err, "strapdown export", *reader);
-  if (!writer.close()) {
+  if (csv_path && !writer.close()) {
     io.err << "strapdown export: " << writer.error() << '\n';
     return kExitInput;
   }
@@ -311,8 +335,56 @@ int runExport(const std::vector<std::string>& argv, Io io) {
            << "] (the input covers " << num(times.front()) << " .. " << num(times.back()) << " s)\n";
     return kExitInput;
   }
-  io.out << "exported     " << rows << " rows of " << times.size() << " samples to " << csv_path << "\n"
-         << "annotations  " << meta.annotations.size() << "\n";
+  io.out << "exported     " << rows << " rows of " << times.size() << " samples" << (csv_path ? " to " + *csv_path : "")
+         << "\nannotations  " << meta.annotations.size() << "\n";
+
+  // Track and report outputs from the same rows.
+  std::vector<ExportAnnotation> in_range;
+  for (const auto& a : meta.annotations) {
+    if (a.end_s >= from_s && a.start_s <= to_s) in_range.push_back(a);
+  }
+  TrackOptions track_options;
+  track_options.name = std::filesystem::path(input).filename().string();
+  if (kml_path && !writeKml(*kml_path, extras.track, in_range, track_options, error)) {
+    io.err << "strapdown export: " << error << '\n';
+    return kExitInput;
+  }
+  if (gpx_path && !writeGpx(*gpx_path, extras.track, in_range, track_options, error)) {
+    io.err << "strapdown export: " << error << '\n';
+    return kExitInput;
+  }
+  if (kml_path) io.out << "track        " << *kml_path << '\n';
+  if (gpx_path) io.out << "track        " << *gpx_path << '\n';
+#ifdef STRAPDOWN_HAVE_REPORT
+  if (want_report) {
+    const ReportInputs ri{input,   is_run,   ro.format, meta,   *pipeline, aiding_name, smooth,
+                          rest,    in_range, reader->problems().count(), reader->warnings().count(),
+                          times.size(), from_s, to_s};
+    report::ReportData data = buildReportData(ri, extras);
+    report::GuiAppScope gui;
+    if (!gui.ok()) {
+      io.err << "strapdown export: the report needs a QGuiApplication (another Qt application object exists)\n";
+      return kExitInput;
+    }
+    QString qerror;
+    if (pdf_path) {
+      if (!report::writePdfReport(data, QString::fromStdString(*pdf_path), &qerror)) {
+        io.err << "strapdown export: " << qerror.toStdString() << '\n';
+        return kExitInput;
+      }
+      io.out << "report       " << *pdf_path << '\n';
+    }
+    for (const auto& [dir, format] : {std::pair{png_dir, report::ImageFormat::Png}, std::pair{svg_dir, report::ImageFormat::Svg}}) {
+      if (!dir) continue;
+      QStringList written;
+      if (!report::writePlotImages(data, QString::fromStdString(*dir), format, &written, &qerror)) {
+        io.err << "strapdown export: " << qerror.toStdString() << '\n';
+        return kExitInput;
+      }
+      io.out << "plots        " << written.join(QStringLiteral(", ")).toStdString() << '\n';
+    }
+  }
+#endif
   return kExitOk;
 }
 

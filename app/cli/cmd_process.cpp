@@ -7,6 +7,7 @@
 #include "app/cli/aiding_options.hpp"
 #include "app/cli/args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/initial_state_options.hpp"
 #include "app/cli/input_options.hpp"
 #include "core/io/nav_csv_writer.hpp"
 #include "core/io/reader_factory.hpp"
@@ -42,11 +43,14 @@ options:
 With aiding the output adds the columns
   stationary,zupt,statistic,threshold,sigma_n_m,sigma_e_m,sigma_d_m,sigma_yaw_deg
 
-example:
+examples:
   strapdown process imu2_increments.txt --format increments \
       --init-lla -32.8307739996,-68.7927820001,700 --init-vel 0.019319,-0.005176,0 \
       --init-rpy 0,0,345 --output solution.csv
   strapdown process cart.txt --init-lla 40.75,-89.67,250 --aiding zupt+nhc --smooth --output cart.csv
+
+exit codes: 0 done, 1 unreadable input (or --on-error stop hit) or unwritable output, 2 usage error
+(missing or bad option, unknown format).
 )";
 
 std::vector<double> aidedColumns(const PipelineOutput& o) {
@@ -84,19 +88,8 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   const std::string input = args.positional()[0];
 
   PipelineOptions options;
-  const auto lla = args.numberList("init-lla", 3);
-  if (std::abs(lla[0]) > 90.0) throw UsageError("--init-lla: latitude must be within [-90, 90] deg");
-  options.initial.lat_rad = units::degToRad(lla[0]);
-  options.initial.lon_rad = units::degToRad(lla[1]);
-  options.initial.height_m = lla[2];
-  if (args.has("init-vel")) {
-    const auto v = args.numberList("init-vel", 3);
-    options.initial.vel_n_m_s = {v[0], v[1], v[2]};
-  }
-  if (args.has("init-rpy")) {
-    const auto r = args.numberList("init-rpy", 3);
-    options.initial.setAttitude({units::degToRad(r[0]), units::degToRad(r[1]), units::degToRad(r[2])});
-  }
+  const InitialStateDeg init = initialStateFrom(args, {}, "missing required option --init-lla");
+  applyInitialState(init, options.initial);
   if (const auto g = args.value("gravity")) {
     const auto m = gravityModelFromString(*g);
     if (!m) throw UsageError("--gravity: expected wgs84 or seed, got '" + *g + "'");

@@ -41,7 +41,12 @@ options:
   --init-rpy R,P,Y     start attitude in degrees (default 0,0,0)
   --quiet              no progress lines
 
-exit status: 0 recorded and closed; 1 the run could not be written; 2 usage; 3 device or link failure.
+examples:
+  strapdown record --port /dev/ttyUSB0 --output runs/cart_0900 --init-lla 40.752169,-89.672332,250
+  strapdown record --port /tmp/imu0 --output runs/emulated --duration 60 --quiet
+
+exit codes: 0 recorded and closed; 1 the run could not be written; 2 usage error; 3 device or link
+failure.
 )";
 
 std::atomic<int> g_stop_signal{0};

@@ -49,6 +49,8 @@ examples:
   strapdown simulate --scenario rectangle --laps 2 --imu imu300cc --seed 7 --rate 207 \
       --format increments --output rect.txt --truth rect_truth.csv --init-lla 45.0,7.6,300
   strapdown process push.txt --format increments --init-lla 40.752169,-89.672332,250 --output sol.csv
+
+exit codes: 0 done, 1 unwritable output, 2 usage error (unknown scenario, preset or format).
 )";
 
 std::string joined(const std::vector<std::string>& names) {

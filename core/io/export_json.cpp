@@ -166,24 +166,29 @@ std::string numberText(double v) {
   return std::string(buf, r.ptr);
 }
 
-std::string quoted(const std::string& s) {
+}  // namespace
+
+std::string jsonQuote(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      out += buf;
-    } else {
-      out += c;
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+          out += buf;
+        } else {
+          out += c;
+        }
     }
   }
   return out + "\"";
 }
-
-}  // namespace
 
 const JsonValue* JsonValue::find(const std::string& key) const {
   for (const auto& [k, v] : members) {
@@ -212,7 +217,7 @@ std::string jsonToText(const JsonValue& v) {
     case JsonValue::Type::Null: return "null";
     case JsonValue::Type::Bool: return v.boolean ? "true" : "false";
     case JsonValue::Type::Number: return numberText(v.number);
-    case JsonValue::Type::String: return quoted(v.text);
+    case JsonValue::Type::String: return jsonQuote(v.text);
     case JsonValue::Type::Array: {
       std::string s = "[";
       for (std::size_t i = 0; i < v.items.size(); ++i) s += (i ? "," : "") + jsonToText(v.items[i]);
@@ -221,7 +226,7 @@ std::string jsonToText(const JsonValue& v) {
     case JsonValue::Type::Object: {
       std::string s = "{";
       for (std::size_t i = 0; i < v.members.size(); ++i) {
-        s += (i ? "," : "") + quoted(v.members[i].first) + ":" + jsonToText(v.members[i].second);
+        s += (i ? "," : "") + jsonQuote(v.members[i].first) + ":" + jsonToText(v.members[i].second);
       }
       return s + "}";
     }

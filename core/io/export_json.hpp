@@ -28,6 +28,10 @@ struct JsonValue {
 // Parses `text` into `out`; false with `error` giving the byte offset and the reason.
 bool parseJson(std::string_view text, JsonValue& out, std::string& error);
 
+// `s` as a JSON string literal: quotes, backslash and control characters escaped (\n \r \t short,
+// the others \u00XX); other bytes (UTF-8) as they are.
+std::string jsonQuote(const std::string& s);
+
 // Compact one-line form of a value (numbers shortest round trip).
 std::string jsonToText(const JsonValue& v);
 

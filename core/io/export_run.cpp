@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/io/nav_csv_writer.hpp"
 #include "core/nav/units.hpp"
 
 namespace sd {
@@ -174,6 +175,7 @@ ExportCsvWriter::ExportCsvWriter(const std::string& path, std::vector<std::strin
     error_ = "no columns to write";
     return;
   }
+  if (path.empty()) return;  // validation only
   if (path == "-") {
     file_ = stdout;
   } else {
@@ -198,12 +200,7 @@ void ExportCsvWriter::write(const ExportRow& row) {
   if (!ok()) return;
   const ImuSample& s = *row.sample;
   const PipelineOutput& o = *row.output;
-  const EulerAngles e = tracker_.update(o.nav.C_n_b);
-  // Same conventions as NavCsvWriter: roll in (-180, 180], yaw in [0, 360) deg.
-  const double roll = units::radToDeg(wrapPi(e.roll_rad));
-  double yaw = std::fmod(units::radToDeg(e.yaw_rad), 360.0);
-  if (yaw < 0.0) yaw += 360.0;
-  if (yaw >= 360.0) yaw -= 360.0;
+  const OutputAttitudeDeg att = outputAttitudeDeg(tracker_.update(o.nav.C_n_b));  // as NavCsvWriter
   const bool rates = s.has(sample_flags::kHasRates);
   const Eigen::Vector3d gyro = rates ? s.gyro_rad_s : Eigen::Vector3d(s.dtheta_rad / s.dt_s);
   const Eigen::Vector3d accel = rates ? s.accel_m_s2 : Eigen::Vector3d(s.dvel_m_s / s.dt_s);
@@ -220,9 +217,9 @@ void ExportCsvWriter::write(const ExportRow& row) {
       case kVelN: appendNumber(line_, o.nav.vel_n_m_s.x()); break;
       case kVelE: appendNumber(line_, o.nav.vel_n_m_s.y()); break;
       case kVelD: appendNumber(line_, o.nav.vel_n_m_s.z()); break;
-      case kRoll: appendNumber(line_, roll); break;
-      case kPitch: appendNumber(line_, units::radToDeg(e.pitch_rad)); break;
-      case kYaw: appendNumber(line_, yaw); break;
+      case kRoll: appendNumber(line_, att.roll); break;
+      case kPitch: appendNumber(line_, att.pitch); break;
+      case kYaw: appendNumber(line_, att.yaw); break;
       case kSigN: appendNumber(line_, o.sigma_pos_ned_m.x()); break;
       case kSigE: appendNumber(line_, o.sigma_pos_ned_m.y()); break;
       case kSigD: appendNumber(line_, o.sigma_pos_ned_m.z()); break;

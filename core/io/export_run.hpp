@@ -59,7 +59,8 @@ struct ExportRow {
 
 class ExportCsvWriter {
  public:
-  // Validates `columns` (error names the unknown one) and opens `path` ("-" is stdout).
+  // Validates `columns` (error names the unknown one) and opens `path` ("-" is stdout; "" opens
+  // nothing: ok() is false, error() empty when the columns are valid).
   ExportCsvWriter(const std::string& path, std::vector<std::string> columns);
   ~ExportCsvWriter();
   ExportCsvWriter(const ExportCsvWriter&) = delete;

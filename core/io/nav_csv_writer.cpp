@@ -8,6 +8,13 @@
 
 namespace sd {
 
+OutputAttitudeDeg outputAttitudeDeg(const EulerAngles& e) {
+  double yaw = std::fmod(units::radToDeg(e.yaw_rad), 360.0);
+  if (yaw < 0.0) yaw += 360.0;
+  if (yaw >= 360.0) yaw -= 360.0;  // fmod of -tiny + 360 rounds to 360
+  return {units::radToDeg(wrapPi(e.roll_rad)), units::radToDeg(e.pitch_rad), yaw};
+}
+
 NavCsvWriter::NavCsvWriter(const std::string& path, std::vector<std::string> extra_columns)
     : path_(path), extra_count_(extra_columns.size()) {
   if (path == "-") {
@@ -30,15 +37,11 @@ NavCsvWriter::~NavCsvWriter() { close(); }
 
 void NavCsvWriter::write(const NavState& s, const std::vector<double>& extra) {
   if (!ok()) return;
-  const EulerAngles e = tracker_.update(s.C_n_b);
-  const double roll = units::radToDeg(wrapPi(e.roll_rad));
-  double yaw = std::fmod(units::radToDeg(e.yaw_rad), 360.0);
-  if (yaw < 0.0) yaw += 360.0;
-  if (yaw >= 360.0) yaw -= 360.0;
+  const OutputAttitudeDeg a = outputAttitudeDeg(tracker_.update(s.C_n_b));
   // Latitude and longitude to 1e-12 deg (0.1 um); heights to 1 um; velocities to 1 nm/s.
   int n = std::fprintf(file_, "%.9f,%.12f,%.12f,%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f", s.time_s,
                        units::radToDeg(s.lat_rad), units::radToDeg(s.lon_rad), s.height_m, s.vel_n_m_s.x(),
-                       s.vel_n_m_s.y(), s.vel_n_m_s.z(), roll, units::radToDeg(e.pitch_rad), yaw);
+                       s.vel_n_m_s.y(), s.vel_n_m_s.z(), a.roll, a.pitch, a.yaw);
   for (std::size_t i = 0; i < extra_count_; ++i) {
     n |= std::fprintf(file_, ",%.9g", i < extra.size() ? extra[i] : std::nan(""));
   }

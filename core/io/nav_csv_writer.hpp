@@ -14,6 +14,13 @@
 
 namespace sd {
 
+// The attitude as the solution files print it: degrees, roll wrapped to (-180, 180], pitch as is, yaw
+// to [0, 360).
+struct OutputAttitudeDeg {
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;
+};
+OutputAttitudeDeg outputAttitudeDeg(const EulerAngles& e);
+
 class NavCsvWriter {
  public:
   // Opens `path` for writing ("-" is stdout). Check ok() / error().

@@ -15,31 +15,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/io/export_json.hpp"
+
 namespace sd {
 
 namespace {
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
 
 // Shortest round-trip decimal; JSON has no NaN, so non-finite values become null.
 std::string jsonNumber(double v) {
@@ -133,16 +113,16 @@ std::string runMetadataToJson(const RunMetadata& m) {
   o << "{\n";
   o << "  \"format\": \"strapdown-run\",\n";
   o << "  \"format_version\": " << kRunFormatVersion << ",\n";
-  o << "  \"state\": " << jsonString(m.state) << ",\n";
-  o << "  \"software_version\": " << jsonString(m.software_version) << ",\n";
-  o << "  \"created_utc\": " << jsonString(m.created_utc) << ",\n";
-  o << "  \"closed_utc\": " << jsonString(m.closed_utc) << ",\n";
-  o << "  \"source\": " << jsonString(m.source) << ",\n";
+  o << "  \"state\": " << jsonQuote(m.state) << ",\n";
+  o << "  \"software_version\": " << jsonQuote(m.software_version) << ",\n";
+  o << "  \"created_utc\": " << jsonQuote(m.created_utc) << ",\n";
+  o << "  \"closed_utc\": " << jsonQuote(m.closed_utc) << ",\n";
+  o << "  \"source\": " << jsonQuote(m.source) << ",\n";
   o << "  \"files\": {\"samples\": \"samples.csv\", \"raw\": \"raw.bin\", \"raw_chunks\": \"raw_chunks.csv\", "
        "\"events\": \"events.csv\"},\n";
-  o << "  \"device\": {\"port\": " << jsonString(m.device_port)
-    << ", \"serial_number\": " << jsonString(m.device_serial_number)
-    << ", \"vid_pid\": " << jsonString(m.device_vid_pid) << ", \"protocol\": " << jsonString(m.protocol)
+  o << "  \"device\": {\"port\": " << jsonQuote(m.device_port)
+    << ", \"serial_number\": " << jsonQuote(m.device_serial_number)
+    << ", \"vid_pid\": " << jsonQuote(m.device_vid_pid) << ", \"protocol\": " << jsonQuote(m.protocol)
     << ", \"baud\": " << m.baud << "},\n";
   o << "  \"decoder\": {\"rate_range_deg_s\": " << jsonNumber(m.rate_range_deg_s)
     << ", \"accel_range_g\": " << jsonNumber(m.accel_range_g)
@@ -153,11 +133,11 @@ std::string runMetadataToJson(const RunMetadata& m) {
     << ", " << jsonNumber(m.init_vel_n_m_s[1]) << ", " << jsonNumber(m.init_vel_n_m_s[2])
     << "], \"roll_deg\": " << jsonNumber(m.init_roll_deg) << ", \"pitch_deg\": " << jsonNumber(m.init_pitch_deg)
     << ", \"yaw_deg\": " << jsonNumber(m.init_yaw_deg) << "},\n";
-  for (const auto& [name, value] : m.sections) o << "  " << jsonString(name) << ": " << value << ",\n";
+  for (const auto& [name, value] : m.sections) o << "  " << jsonQuote(name) << ": " << value << ",\n";
   o << "  \"annotations\": [";
   for (std::size_t i = 0; i < m.annotations.size(); ++i) {
     o << (i ? ",\n    " : "\n    ") << "{\"time_s\": " << jsonNumber(m.annotations[i].time_s)
-      << ", \"text\": " << jsonString(m.annotations[i].text) << "}";
+      << ", \"text\": " << jsonQuote(m.annotations[i].text) << "}";
   }
   o << (m.annotations.empty() ? "],\n" : "\n  ],\n");
   const RunCounters& c = m.counters;

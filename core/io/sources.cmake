@@ -4,6 +4,7 @@ list(APPEND STRAPDOWN_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/increments_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/increments_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/nav_csv_writer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/export_track.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reader_factory.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sample_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sign_check.cpp

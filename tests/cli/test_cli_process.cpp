@@ -81,5 +81,5 @@ TEST(CliProcess, VersionAndHelp) {
   EXPECT_EQ(r.out.rfind("strapdown ", 0), 0u);
   r = runCli({"process", "--help"});
   EXPECT_EQ(r.code, 0);
-  EXPECT_NE(r.out.find("example:"), std::string::npos);
+  EXPECT_NE(r.out.find("examples:"), std::string::npos);
 }

@@ -1,0 +1,133 @@
+// The report's pieces without a PDF: tick choice, the min/max reduction, the collector's summary, and
+// annotations painted where their time says.
+
+#include <gtest/gtest.h>
+
+#include <QImage>
+#include <QPainter>
+#include <algorithm>
+#include <cmath>
+
+#include "core/nav/geodesy.hpp"
+#include "core/nav/units.hpp"
+#include "report/pdf_report.hpp"
+#include "report/plot_painter.hpp"
+#include "report/report_data.hpp"
+
+using namespace sd;
+using namespace sd::report;
+
+TEST(PlotPainter, NiceTicksAreRoundAndCoverTheRange) {
+  double step = 0.0;
+  auto t = niceTicks(0.0, 29.0, 6, &step);
+  EXPECT_DOUBLE_EQ(step, 5.0);
+  ASSERT_EQ(t.size(), 6u);
+  EXPECT_DOUBLE_EQ(t.front(), 0.0);
+  EXPECT_DOUBLE_EQ(t.back(), 25.0);
+  t = niceTicks(-0.013, 0.021, 4, &step);
+  EXPECT_DOUBLE_EQ(step, 0.01);
+  EXPECT_NEAR(t.front(), -0.01, 1e-15);
+  EXPECT_NEAR(t.back(), 0.02, 1e-15);
+  EXPECT_TRUE(niceTicks(1.0, 1.0, 5).empty());
+}
+
+TEST(PlotPainter, MinMaxPerColumnKeepsTheEnvelope) {
+  // 10 000 samples of a noisy sine over 100 columns: at most 4 points per column, and in every column
+  // the kept points hold its true minimum and maximum (the drawn envelope is exact).
+  const std::size_t n = 10000;
+  std::vector<double> y(n);
+  std::vector<long> col(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    y[i] = std::sin(0.003 * static_cast<double>(i)) + 0.1 * std::sin(1.7 * static_cast<double>(i * i % 97));
+    col[i] = static_cast<long>(i / 100);
+  }
+  y[4321] = std::nan("");  // a gap is kept so the line breaks there
+  const auto keep = minMaxPerColumn(y, col);
+  EXPECT_LE(keep.size(), 4u * 100u + 3u);
+  EXPECT_NE(std::find(keep.begin(), keep.end(), 4321u), keep.end());
+  for (long c = 0; c < 100; ++c) {
+    double lo = INFINITY, hi = -INFINITY, klo = INFINITY, khi = -INFINITY;
+    for (std::size_t i = static_cast<std::size_t>(c) * 100; i < static_cast<std::size_t>(c + 1) * 100; ++i) {
+      if (std::isfinite(y[i])) lo = std::min(lo, y[i]), hi = std::max(hi, y[i]);
+    }
+    for (const std::size_t i : keep) {
+      if (col[i] == c && std::isfinite(y[i])) klo = std::min(klo, y[i]), khi = std::max(khi, y[i]);
+    }
+    EXPECT_EQ(lo, klo) << "column " << c;
+    EXPECT_EQ(hi, khi) << "column " << c;
+  }
+  EXPECT_TRUE(std::is_sorted(keep.begin(), keep.end()));
+}
+
+TEST(ReportCollector, SummaryHoldsDistanceAndFinalState) {
+  // 1 m north in 100 steps and back: 2 m travelled, back at the start; yaw 90 deg.
+  NavState start;
+  start.lat_rad = units::degToRad(45.0);
+  start.height_m = 100.0;
+  start.setAttitude({0.0, 0.0, units::degToRad(90.0)});
+  ReportCollector c(start);
+  for (int k = 0; k <= 200; ++k) {
+    PipelineOutput o;
+    o.nav = start;
+    o.nav.time_s = 0.01 * k;
+    const double north_m = k <= 100 ? 0.01 * k : 0.01 * (200 - k);
+    o.nav.lat_rad = geodeticFromNed({north_m, 0.0, 0.0}, start.position()).lat_rad;
+    c.add(o);
+  }
+  EXPECT_NEAR(c.distance_m(), 2.0, 1e-6);  // geodetic round trip to the micrometre
+  ReportData d;
+  c.finish(d, false);
+  ASSERT_EQ(d.series.time_s.size(), 201u);
+  EXPECT_NEAR(d.series.north_m[100], 1.0, 1e-6);
+  EXPECT_NEAR(d.series.yaw_deg.back(), 90.0, 1e-9);
+  auto value = [&](const std::string& key) {
+    for (const auto& kv : d.summary) {
+      if (kv.key == key) return kv.value;
+    }
+    return std::string("(missing)");
+  };
+  EXPECT_EQ(value("distance travelled"), "2.000 m (horizontal path length)");
+  EXPECT_EQ(value("duration"), "2.000 s");
+  EXPECT_EQ(value("samples"), "201");
+  EXPECT_NE(value("final attitude").find("yaw 90.000 deg"), std::string::npos) << value("final attitude");
+  EXPECT_NE(value("final position 1-sigma").find("unaided"), std::string::npos);
+}
+
+TEST(PlotPainter, MarkersAreDrawnAtTheirTime) {
+  // A figure painted twice, with a marker early and late: the annotation colour moves right with it.
+  GuiAppScope gui;
+  ASSERT_TRUE(gui.ok());
+  ReportData d;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.01 * k;
+    d.series.time_s.push_back(t);
+    d.series.vel_n_m_s.push_back(std::sin(t));
+    d.series.vel_e_m_s.push_back(0.0);
+    d.series.vel_d_m_s.push_back(0.0);
+  }
+  // The image column holding the most annotation-coloured pixels: the marker's vertical line.
+  auto markerColumn = [&](double t_marker) {
+    d.annotations = {{t_marker, t_marker, "m"}};
+    QImage img(1200, 500, QImage::Format_RGB32);
+    img.fill(Qt::white);
+    {
+      QPainter p(&img);
+      paintFigure(p, QRectF(0, 0, 1200, 500), d, Figure::Velocity, 2.0);  // 2 px a point: 2 px lines
+    }
+    std::vector<int> count(static_cast<std::size_t>(img.width()), 0);
+    for (int y = 0; y < img.height(); ++y) {
+      for (int x = 0; x < img.width(); ++x) {
+        const QRgb c = img.pixel(x, y);
+        if (qRed(c) > 180 && qGreen(c) > 70 && qGreen(c) < 150 && qBlue(c) < 60) ++count[static_cast<std::size_t>(x)];
+      }
+    }
+    const auto best = std::max_element(count.begin(), count.end());
+    EXPECT_GT(*best, 100) << "no marker line at t = " << t_marker;
+    return static_cast<double>(best - count.begin());
+  };
+  const double c2 = markerColumn(2.0), c5 = markerColumn(5.0), c8 = markerColumn(8.0);
+  // The time axis is linear (5 s is midway between 2 and 8 s, to a pixel and a half) and spans most of
+  // the 1200 px: 6 s of the 10 s are more than 500 px.
+  EXPECT_NEAR(c5 - c2, c8 - c5, 1.5);
+  EXPECT_GT(c8 - c2, 500.0);
+}
