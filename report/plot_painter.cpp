@@ -208,8 +208,15 @@ void paintPlot(QPainter& p, const QRectF& rect, const PlotSpec& spec, double pt)
   }
   bool has_annotations = spec.annotations && !spec.annotations->empty();
   if (has_annotations) {
-    p.setPen(QPen(kAnnotation, 1.0 * pt, Qt::DashLine));
-    p.drawLine(QPointF(lx, ly), QPointF(lx + 14.0 * pt, ly));
+    if (spec.time_s) {  // tracks: annotations are dots on the path
+      p.setPen(QPen(Qt::white, 0.6 * pt));
+      p.setBrush(kAnnotation);
+      p.drawEllipse(QPointF(lx + 7.0 * pt, ly), 2.6 * pt, 2.6 * pt);
+      p.setBrush(Qt::NoBrush);
+    } else {
+      p.setPen(QPen(kAnnotation, 1.0 * pt, Qt::DashLine));
+      p.drawLine(QPointF(lx, ly), QPointF(lx + 14.0 * pt, ly));
+    }
     p.setPen(Qt::black);
     const QString s = QStringLiteral("annotations");
     p.drawText(QRectF(lx + 17.0 * pt, ly - fm_tick.height(), fm_tick.horizontalAdvance(s) + 2.0 * pt,
@@ -355,9 +362,20 @@ void paintFigure(QPainter& p, const QRectF& rect, const ReportData& data, Figure
       spec.lines = {{QStringLiteral("roll"), kBlue, &s.time_s, &s.roll_deg, 180.0, false},
                     {QStringLiteral("pitch"), kRed, &s.time_s, &s.pitch_deg, 0.0, false}};
       paintPlot(p, top, spec, pt);
-      spec.title = QStringLiteral("Attitude: yaw (heading from north, 0..360)");
+      // Yaw in [0, 360) or (-180, 180], whichever wraps fewer times: a cart heading north would flicker
+      // between 0 and 360 in the first.
+      std::vector<double> signed_yaw(s.yaw_deg);
+      for (double& y : signed_yaw) y = y > 180.0 ? y - 360.0 : y;
+      auto wraps = [](const std::vector<double>& v) {
+        std::size_t n = 0;
+        for (std::size_t i = 1; i < v.size(); ++i) n += std::abs(v[i] - v[i - 1]) > 180.0 ? 1 : 0;
+        return n;
+      };
+      const bool use_signed = wraps(signed_yaw) < wraps(s.yaw_deg);
+      spec.title = use_signed ? QStringLiteral("Attitude: yaw (heading from north, -180..180)")
+                              : QStringLiteral("Attitude: yaw (heading from north, 0..360)");
       spec.y_label = QStringLiteral("yaw [deg]");
-      spec.lines = {{QStringLiteral("yaw"), kGreen, &s.time_s, &s.yaw_deg, 180.0, false}};
+      spec.lines = {{QStringLiteral("yaw"), kGreen, &s.time_s, use_signed ? &signed_yaw : &s.yaw_deg, 180.0, false}};
       paintPlot(p, bottom, spec, pt);
       return;
     }

@@ -130,6 +130,10 @@ TEST(PdfReport, PngAndSvgPlotsHaveInkAndAnnotations) {
     }
     EXPECT_GT(inkFraction(img), 0.01) << name;
     EXPECT_GT(orangePixels(img), 20u) << name;
+    // To look at the SVG as Qt draws it: STRAPDOWN_TEST_RENDER_DIR=/tmp/x ./test_report
+    if (const char* keep = std::getenv("STRAPDOWN_TEST_RENDER_DIR")) {
+      img.save(QString::fromLocal8Bit(keep) + QStringLiteral("/") + QString::fromLatin1(name) + QStringLiteral("_svg.png"));
+    }
   }
 }
 
