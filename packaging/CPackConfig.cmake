@@ -43,7 +43,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.invalid/strapdown-studio")
 # dpkg-shlibdeps computes Depends from the binaries' libraries (libqt6widgets6, libqt6charts6,
-# libqt6serialport6, libstdc++6, libc6 ...) when dpkg-dev is installed; otherwise the explicit list.
+# libqt6serialport6, libqt6svg6 (the report's SVG plots), libstdc++6, libc6 ...) when dpkg-dev is installed; otherwise the explicit list.
 find_program(STRAPDOWN_DPKG_SHLIBDEPS dpkg-shlibdeps)
 if(STRAPDOWN_DPKG_SHLIBDEPS)
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
@@ -52,10 +52,11 @@ else()
   if(STRAPDOWN_BUILD_GUI)
     string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS
            ", libqt6core6 (>= 6.4), libqt6gui6 (>= 6.4), libqt6widgets6 (>= 6.4), libqt6charts6 (>= 6.4),"
-           " libqt6serialport6 (>= 6.4), qt6-qpa-plugins")
+           " libqt6serialport6 (>= 6.4), libqt6svg6 (>= 6.4), qt6-qpa-plugins")
   endif()
 endif()
-# The xcb/wayland platform plugins are not linked, so shlibdeps cannot see them.
+# The xcb/wayland platform plugins are not linked, so shlibdeps cannot see them. `strapdown export
+# --pdf` needs only the offscreen plugin (qt6-qpa-plugins, which libqt6gui6 already depends on).
 if(STRAPDOWN_BUILD_GUI)
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-qpa-plugins, qt6-wayland")
 endif()

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  qt6-base-dev qt6-charts-dev qt6-serialport-dev libgl-dev
+  qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev libgl-dev
   xvfb xauth
 )
 

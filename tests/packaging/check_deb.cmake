@@ -28,7 +28,7 @@ check("control MATCHES \"Depends:[^\n]*libc6\"" "no Depends on libc6:\n${control
 execute_process(COMMAND ${DPKG_DEB} -c ${debs} OUTPUT_VARIABLE listing)
 if(listing MATCHES "usr/bin/strapdown-studio")
   # The GUI links Qt: its libraries must be declared so apt pulls them in.
-  foreach(lib libqt6widgets6 libqt6charts6 libqt6serialport6)
+  foreach(lib libqt6widgets6 libqt6charts6 libqt6serialport6 libqt6svg6)
     check("control MATCHES \"${lib}\"" "the GUI is packaged but Depends lacks ${lib}:\n${control}")
   endforeach()
   foreach(f usr/share/applications/org.strapdown.Studio.desktop usr/share/metainfo/org.strapdown.Studio.metainfo.xml
