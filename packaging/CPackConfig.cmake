@@ -56,7 +56,7 @@ else()
   endif()
 endif()
 # The xcb/wayland platform plugins are not linked, so shlibdeps cannot see them. `strapdown export
-# --pdf` needs only the offscreen plugin (qt6-qpa-plugins, which libqt6gui6 already depends on).
+# --pdf` headless needs only the offscreen platform plugin, which libqt6gui6 itself ships.
 if(STRAPDOWN_BUILD_GUI)
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-qpa-plugins, qt6-wayland")
 endif()
