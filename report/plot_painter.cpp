@@ -85,7 +85,10 @@ std::vector<double> niceTicks(double lo, double hi, int target, double* step_out
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double norm = raw / mag;
   const double step = (norm < 1.5 ? 1.0 : norm < 3.0 ? 2.0 : norm < 7.0 ? 5.0 : 10.0) * mag;
-  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1.0) ticks.push_back(k * step);
+  // At most a few hundred ticks (also when lo / step is too large for k + 1 to differ from k).
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step && ticks.size() < 500; k += 1.0) {
+    ticks.push_back(k * step);
+  }
   if (step_out) *step_out = step;
   return ticks;
 }
