@@ -147,3 +147,20 @@ TEST(PdfReport, UnwritableOutputsAreReported) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find(file + "/plots: cannot create the folder"), std::string::npos) << r.err;
 }
+
+TEST(PdfReport, PlainFileWithoutRunMetadata) {
+  // A plain IMU file (no run.json): the report still has every page; the sections say where their
+  // values come from. 40 samples: the tables fit on one page.
+  const std::string pdf = test::scratchPath("plain.pdf");
+  const auto r = test::runCli({"export", test::testData("increments_sample.txt"), "--format", "increments",
+                               "--init-lla", "40.75,-89.67,250", "--pdf", pdf, "--from", "0.05"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(test::readFile(pdf).rfind("%PDF-", 0), 0u);
+#ifdef STRAPDOWN_PDFTOPPM
+  const std::string prefix = test::scratchPath("plain_page");
+  const std::string cmd = std::string(STRAPDOWN_PDFTOPPM) + " -png -r 20 '" + pdf + "' '" + prefix + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  EXPECT_TRUE(std::filesystem::exists(prefix + "-4.png"));
+  EXPECT_FALSE(std::filesystem::exists(prefix + "-5.png"));
+#endif
+}
