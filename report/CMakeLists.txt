@@ -2,6 +2,7 @@
 # only (no Widgets, no Charts), so the command line links it too; the GUI can call it as well.
 add_library(strapdown_report STATIC
   report_data.cpp report_data.hpp
+  report_builder.cpp report_builder.hpp
   plot_painter.cpp plot_painter.hpp
   pdf_report.cpp pdf_report.hpp
   gui_app.cpp)

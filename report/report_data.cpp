@@ -39,6 +39,8 @@ void ReportCollector::add(const PipelineOutput& o) {
   s.lat_deg.push_back(units::radToDeg(o.nav.lat_rad));
   s.lon_deg.push_back(units::radToDeg(o.nav.lon_rad));
   s.height_m.push_back(o.nav.height_m);
+  stationary_rows_ += o.stationary ? 1 : 0;
+  zupt_rows_ += o.zupt ? 1 : 0;
   last_ = o;
 }
 

@@ -62,6 +62,9 @@ class ReportCollector {
   void add(const PipelineOutput& o);
   const Series& series() const { return series_; }
   std::size_t rows() const { return series_.time_s.size(); }
+  std::size_t stationaryRows() const { return stationary_rows_; }
+  std::size_t zuptRows() const { return zupt_rows_; }
+  const PipelineOutput& last() const { return last_; }  // the newest row (biases, threshold at the end)
   // Horizontal path length over the collected rows, sum of the steps between rows [m].
   double distance_m() const { return distance_m_; }
   // Appends the solution rows to `data.summary` (duration, samples, distance, final position, velocity
@@ -73,6 +76,7 @@ class ReportCollector {
   Series series_;
   EulerTracker tracker_;
   double distance_m_ = 0.0;
+  std::size_t stationary_rows_ = 0, zupt_rows_ = 0;
   PipelineOutput last_;
 };
 

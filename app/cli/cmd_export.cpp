@@ -357,10 +357,10 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   if (gpx_path) io.out << "track        " << *gpx_path << '\n';
 #ifdef STRAPDOWN_HAVE_REPORT
   if (want_report) {
-    const ReportInputs ri{input,   is_run,   ro.format, meta,   *pipeline, aiding_name, smooth,
+    const report::ReportInputs ri{input,   is_run,   ro.format, meta,   *pipeline, aiding_name, smooth,
                           rest,    in_range, reader->problems().count(), reader->warnings().count(),
                           times.size(), from_s, to_s};
-    report::ReportData data = buildReportData(ri, extras);
+    report::ReportData data = report::buildReportData(ri, *extras.collector);
     report::GuiAppScope gui;
     if (!gui.ok()) {
       io.err << "strapdown export: the report needs a QGuiApplication (another Qt application object exists)\n";

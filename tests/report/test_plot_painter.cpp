@@ -7,12 +7,16 @@
 #include <QPainter>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/nav/geodesy.hpp"
 #include "core/nav/units.hpp"
 #include "report/pdf_report.hpp"
 #include "report/plot_painter.hpp"
+#include "report/report_builder.hpp"
 #include "report/report_data.hpp"
+#include "core/sim/presets.hpp"
+#include "core/sim/simulate.hpp"
 
 using namespace sd;
 using namespace sd::report;
@@ -130,4 +134,42 @@ TEST(PlotPainter, MarkersAreDrawnAtTheirTime) {
   // the 1200 px: 6 s of the 10 s are more than 500 px.
   EXPECT_NEAR(c5 - c2, c8 - c5, 1.5);
   EXPECT_GT(c8 - c2, 500.0);
+}
+
+TEST(ReportBuilder, ReportFromSamplesForTheWindow) {
+  // The seed's push (1 m north and back, IMU300CC errors) with ZUPT: the report's distance is the
+  // path's 2 m to within the aided solution's error (centimetres at the stops; 0.1 m is generous),
+  // the rows are those inside the range and only the annotations that overlap it are kept.
+  std::string error;
+  const auto scenario = sim::makeScenario("seed_push", {}, error);
+  ASSERT_TRUE(scenario) << error;
+  const auto run = sim::simulate(*scenario, *sim::imuPreset("imu300cc"), 2003);
+  std::vector<ImuSample> samples;
+  for (const auto& s : run) samples.push_back(s.imu);
+  PipelineOptions o;
+  o.initial = sim::Simulator(*scenario, *sim::imuPreset("imu300cc"), 2003).initialTruth().nav;
+  o.aiding = AidingMode::Zupt;
+  // Rows to 20 s: the push out (10-12 s) and back (17-19 s) are both inside.
+  const std::vector<ExportAnnotation> ann = {{10.0, 10.0, "push"}, {25.0, 26.0, "after the range"}};
+  const ReportData d = reportFromSamples(samples, o, true, ann, "session", 0.0, 20.0);
+  const auto inside = std::count_if(samples.begin(), samples.end(), [](const ImuSample& s) { return s.time_s <= 20.0; });
+  ASSERT_EQ(d.series.time_s.size(), static_cast<std::size_t>(inside));
+  ASSERT_EQ(d.annotations.size(), 1u);
+  auto value = [&](const std::string& key) {
+    for (const auto& kv : d.summary) {
+      if (kv.key == key) return kv.value;
+    }
+    return std::string("(missing)");
+  };
+  double distance = 0.0;
+  ASSERT_EQ(std::sscanf(value("distance travelled").c_str(), "%lf", &distance), 1) << value("distance travelled");
+  EXPECT_NEAR(distance, 2.0, 0.1);
+  EXPECT_NE(value("processing").find("aiding zupt (RTS smoothed)"), std::string::npos) << value("processing");
+  EXPECT_EQ(d.subtitle, "session");
+  EXPECT_FALSE(d.budget.empty());
+  ASSERT_GE(d.sections.size(), 3u);
+  GuiAppScope gui;
+  QString qerror;
+  EXPECT_TRUE(writePdfReport(d, QString::fromStdString(::testing::TempDir() + "session.pdf"), &qerror))
+      << qerror.toStdString();
 }
