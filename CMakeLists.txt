@@ -24,8 +24,8 @@ endif()
 
 add_subdirectory(core)
 if(STRAPDOWN_BUILD_GUI)
-  add_subdirectory(ui)
   add_subdirectory(report)  # before app: the CLI links strapdown_report when it exists
+  add_subdirectory(ui)
 endif()
 add_subdirectory(app)
 

@@ -22,7 +22,7 @@ add_library(strapdown_ui STATIC
   plot/time_plot.cpp plot/time_plot.hpp
   plot/track_view.cpp plot/track_view.hpp)
 target_include_directories(strapdown_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strapdown_ui PUBLIC strapdown::core strapdown::live Qt6::Widgets Qt6::Charts)
+target_link_libraries(strapdown_ui PUBLIC strapdown::core strapdown::live strapdown::report Qt6::Widgets Qt6::Charts)
 target_compile_definitions(strapdown_ui PUBLIC QT_NO_CAST_FROM_ASCII QT_NO_FOREACH QT_NO_KEYWORDS)
 strapdown_warnings(strapdown_ui)
 # Fallback for "Start emulator" without a file open, in a build tree.

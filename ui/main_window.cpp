@@ -53,6 +53,7 @@ MainWindow::MainWindow(bool persist, QWidget* parent)
   panel_ = new SettingsPanel;
   live_ = new live::LiveController(this);
   runs_root_ = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/runs");
+  pdf_exporter_ = exportPdf;
 
   buildPlots();
   buildDocks();

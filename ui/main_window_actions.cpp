@@ -196,12 +196,21 @@ void MainWindow::exportFromDialog(const ExportDialog& d) {
       reportError(QStringLiteral("export: PDF reports are not available in this build"));
       return;
     }
-    PdfExportRequest p{r, d.path()};
-    QString error;
-    const bool ok = pdf_exporter_(p, error);
-    if (!ok) reportError(QStringLiteral("export failed: ") + error);
-    else statusBar()->showMessage(QStringLiteral("exported ") + d.path(), 5000);
-    Q_EMIT runExported(ok, ok ? d.path() : error);
+    // Processing the whole session and drawing the pages takes seconds: off the GUI thread (QPainter
+    // on a QPdfWriter is allowed there).
+    statusBar()->showMessage(QStringLiteral("writing the report %1 ...").arg(d.path()));
+    auto error = std::make_shared<QString>();
+    auto ok = std::make_shared<bool>(false);
+    QThread* t = QThread::create([exporter = pdf_exporter_, p = PdfExportRequest{r, d.path()}, error, ok] {
+      *ok = exporter(p, *error);
+    });
+    connect(t, &QThread::finished, this, [this, t, error, ok, path = d.path()] {
+      t->deleteLater();
+      if (!*ok) reportError(QStringLiteral("export failed: ") + *error);
+      else statusBar()->showMessage(QStringLiteral("exported ") + path, 5000);
+      Q_EMIT runExported(*ok, *ok ? path : *error);
+    });
+    t->start();
     return;
   }
   exportRunAsync(r);

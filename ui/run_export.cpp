@@ -10,6 +10,8 @@
 #include "core/io/export_run.hpp"
 #include "core/nav/rotation.hpp"
 #include "core/nav/units.hpp"
+#include "report/pdf_report.hpp"
+#include "report/report_builder.hpp"
 
 namespace sd::ui {
 
@@ -161,6 +163,21 @@ RunExportResult exportRun(const RunExportRequest& r) {
   }
   res.ok = true;
   return res;
+}
+
+bool exportPdf(const PdfExportRequest& p, QString& error) {
+  const RunExportRequest& r = p.run;
+  if (!r.samples) {
+    error = QStringLiteral("no samples to report");
+    return false;
+  }
+  std::vector<ExportAnnotation> annotations;
+  annotations.reserve(r.annotations.size());
+  for (const Annotation& a : r.annotations) annotations.push_back({a.start_s, a.end_s, a.label.toStdString()});
+  const bool smooth = r.options.record_for_smoothing && r.options.aiding != AidingMode::None;
+  const report::ReportData data = report::reportFromSamples(*r.samples, r.options, smooth, annotations,
+                                                            r.source.toStdString(), r.from_s, r.to_s);
+  return report::writePdfReport(data, p.pdf_path, &error);
 }
 
 }  // namespace sd::ui

@@ -5,8 +5,8 @@
 // annotations. The whole run is processed; only rows with time_s in [from_s, to_s] are written.
 // No widgets: runs on any thread.
 //
-// PDF: the report room's writer is reached through a PdfExporter the lead registers at merge
-// (MainWindow::setPdfExporter); the dialog offers PDF only when one is set.
+// PDF: exportPdf (report/: the same report as `strapdown export --pdf`) is the window's PdfExporter;
+// tests may swap it (MainWindow::setPdfExporter). The dialog offers PDF only when one is set.
 
 #include <QString>
 #include <cstdint>
@@ -47,5 +47,6 @@ struct PdfExportRequest {
   QString pdf_path;
 };
 using PdfExporter = std::function<bool(const PdfExportRequest& request, QString& error)>;
+bool exportPdf(const PdfExportRequest& request, QString& error);
 
 }  // namespace sd::ui

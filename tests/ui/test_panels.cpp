@@ -106,8 +106,22 @@ class PanelsTest : public QObject {
     QVERIFY(meta.open(QIODevice::ReadOnly));
     QVERIFY(meta.readAll().contains("stop, then go"));
 
-    // PDF: offered only with a registered exporter (the report room's, wired at merge), which gets the
-    // same request as the CSV export.
+    // PDF with the window's own exporter (report/, the same report as `strapdown export --pdf`).
+    d = w.makeExportDialog();
+    d->setVisibleRangeOnly(true);
+    d->setFormat(ExportDialog::Format::Pdf);
+    d->setPath(dir_.path() + QStringLiteral("/real.pdf"));
+    w.exportFromDialog(*d);
+    delete d;
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, kWait_ms);
+    QVERIFY2(done[1][0].toBool(), qPrintable(done[1][1].toString()));
+    QFile pdf(dir_.path() + QStringLiteral("/real.pdf"));
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    const QByteArray pdf_bytes = pdf.readAll();
+    QVERIFY(pdf_bytes.startsWith("%PDF-"));
+    QVERIFY2(pdf_bytes.size() > 20000, qPrintable(QString::number(pdf_bytes.size())));  // pages of plots
+
+    // A swapped exporter gets the same request as the CSV export.
     QString pdf_seen;
     double from_seen = 0.0;
     w.setPdfExporter([&](const PdfExportRequest& r, QString&) {
@@ -121,6 +135,7 @@ class PanelsTest : public QObject {
     d->setPath(dir_.path() + QStringLiteral("/report.pdf"));
     w.exportFromDialog(*d);
     delete d;
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 3, kWait_ms);
     QCOMPARE(pdf_seen, dir_.path() + QStringLiteral("/report.pdf"));
     QCOMPARE(from_seen, 4.0);
   }
