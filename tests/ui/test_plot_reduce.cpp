@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "ui/plot/reduce.hpp"
+#include "ui/plot/trace_layer.hpp"
 
 using sd::ui::reduceToColumns;
 using sd::ui::YRange;
@@ -99,6 +100,44 @@ class PlotReduceTest : public QObject {
     QCOMPARE(out.size(), 3);
     QCOMPARE(r.min, 1.0);
     QCOMPARE(r.max, 4.0);
+  }
+
+  // compactColumns (what TimePlot paints for solid pens): per pixel column the same vertical span
+  // [lowest, highest pixel] as the polyline's points, as one vertical segment (<= 2 points a column,
+  // same x), in column order; single-point columns unchanged. Exact: it only selects coordinates.
+  void compactKeepsColumnSpans() {
+    QPolygonF line;
+    unsigned state = 12345u;
+    auto rnd = [&] { state = state * 1664525u + 1013904223u; return static_cast<double>(state >> 8) / 16777216.0; };
+    double x = 66.3;
+    for (int k = 0; k < 5000; ++k) {
+      x += rnd() < 0.2 ? 1.0 : 0.27;  // 1 to 4 points a pixel column, and single-point columns
+      line.append(QPointF(x, 20.0 + 100.0 * rnd()));
+    }
+    const QPolygonF orig = line;
+    sd::ui::compactColumns(line);
+    auto spans = [](const QPolygonF& l) {
+      std::vector<std::pair<double, std::pair<double, double>>> s;  // column, (lo, hi)
+      for (const QPointF& p : l) {
+        const double c = std::floor(p.x());
+        if (s.empty() || s.back().first != c) s.push_back({c, {p.y(), p.y()}});
+        auto& [lo, hi] = s.back().second;
+        lo = std::min(lo, p.y());
+        hi = std::max(hi, p.y());
+      }
+      return s;
+    };
+    const auto a = spans(orig), b = spans(line);
+    QCOMPARE(b.size(), a.size());
+    for (std::size_t c = 0; c < a.size(); ++c) {
+      QCOMPARE(b[c].first, a[c].first);
+      QCOMPARE(b[c].second.first, a[c].second.first);
+      QCOMPARE(b[c].second.second, a[c].second.second);
+    }
+    QVERIFY(line.size() <= 2 * static_cast<qsizetype>(a.size()));
+    QVERIFY(line.size() < orig.size());
+    for (qsizetype k = 1; k < line.size(); ++k)
+      if (std::floor(line[k].x()) == std::floor(line[k - 1].x())) QCOMPARE(line[k].x(), line[k - 1].x());
   }
 };
 

@@ -324,6 +324,8 @@ void TimePlot::refresh() {
       const double v = log_y_ ? std::log10(std::max(pts[k].y(), 1e-9)) : pts[k].y();
       line[k] = QPointF(area.left() + (pts[k].x() - t0) * sx, area.bottom() - (v - y_lo) * sy);
     }
+    // Dashed (1-sigma) lines keep their polyline: the dash pattern follows the path.
+    if (!series_[i].spec.dashed) compactColumns(line);
   }
   traces_->update();
   placeOverlays();

@@ -20,6 +20,40 @@
 
 namespace sd::ui {
 
+// Compacts a pixel polyline for a solid 1 px pen: the points of each pixel column (a whole-hour view
+// has up to four a column, first/min/max/last, each spanning most of the trace's range) become one
+// vertical segment from the column's lowest to its highest pixel, entered at the end nearer to where
+// the previous column left off (a zigzag, so the joins stay short). The pixels covered are the same
+// span per column as the polyline's; the stroker draws each span once instead of about twice, with
+// half the segments (docs/gui.md, Performance). Columns with one point are kept as they are.
+inline void compactColumns(QPolygonF& line) {
+  const qsizetype n = line.size();
+  if (n < 3) return;
+  qsizetype out = 0;
+  double prev_y = line[0].y();
+  for (qsizetype i = 0; i < n;) {
+    const double col = std::floor(line[i].x());
+    const double x = line[i].x();
+    double lo = line[i].y(), hi = lo;
+    qsizetype j = i + 1;
+    for (; j < n && std::floor(line[j].x()) == col; ++j) {
+      lo = std::min(lo, line[j].y());
+      hi = std::max(hi, line[j].y());
+    }
+    if (j - i == 1 || lo == hi) {
+      line[out++] = QPointF(x, lo);
+      prev_y = lo;
+    } else {
+      const bool down = std::abs(prev_y - lo) <= std::abs(prev_y - hi);  // enter at lo, leave at hi
+      line[out++] = QPointF(x, down ? lo : hi);
+      line[out++] = QPointF(x, down ? hi : lo);
+      prev_y = down ? hi : lo;
+    }
+    i = j;
+  }
+  line.resize(out);
+}
+
 class TraceLayer : public QGraphicsItem {
  public:
   explicit TraceLayer(QGraphicsItem* parent) : QGraphicsItem(parent) {
