@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/io/nav_csv_writer.hpp"
+#include "core/io/output_file.hpp"
 #include "core/nav/units.hpp"
 
 namespace sd {
@@ -243,13 +244,6 @@ void ExportCsvWriter::write(const ExportRow& row) {
   if (std::fputs(line_.c_str(), file_) < 0) failed_ = true;
 }
 
-bool ExportCsvWriter::close() {
-  if (!file_) return error_.empty();
-  if (std::fflush(file_) != 0) failed_ = true;
-  if (owns_ && std::fclose(file_) != 0) failed_ = true;
-  file_ = nullptr;
-  if (failed_ && error_.empty()) error_ = path_ + ": write failed: " + std::strerror(errno);
-  return !failed_;
-}
+bool ExportCsvWriter::close() { return closeOutput(file_, owns_, failed_, error_, path_); }
 
 }  // namespace sd

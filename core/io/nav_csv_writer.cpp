@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/io/output_file.hpp"
 #include "core/nav/units.hpp"
 
 namespace sd {
@@ -48,13 +49,6 @@ void NavCsvWriter::write(const NavState& s, const std::vector<double>& extra) {
   if (n < 0 || std::fputc('\n', file_) == EOF) failed_ = true;
 }
 
-bool NavCsvWriter::close() {
-  if (!file_) return error_.empty();
-  if (std::fflush(file_) != 0) failed_ = true;
-  if (owns_ && std::fclose(file_) != 0) failed_ = true;
-  file_ = nullptr;
-  if (failed_ && error_.empty()) error_ = path_ + ": write failed: " + std::strerror(errno);
-  return !failed_;
-}
+bool NavCsvWriter::close() { return closeOutput(file_, owns_, failed_, error_, path_); }
 
 }  // namespace sd
