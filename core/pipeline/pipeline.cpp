@@ -1,5 +1,6 @@
 #include "core/pipeline/pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/nav/earth.hpp"
@@ -11,6 +12,10 @@ ImuNoise provisionalNoise(const PipelineOptions& o) { return o.noise.value_or(Im
 
 double holdHeight(const PipelineOptions& o) {
   return std::isnan(o.strapdown.hold_height_m) ? o.initial.height_m : o.strapdown.hold_height_m;
+}
+
+double correlation(double cov, double sigma_a, double sigma_b) {
+  return sigma_a > 0.0 && sigma_b > 0.0 ? std::clamp(cov / (sigma_a * sigma_b), -1.0, 1.0) : 0.0;
 }
 
 // The aiding mode decides which measurements the filter uses.
@@ -60,23 +65,26 @@ void Pipeline::finishRest() {
 void Pipeline::fillSigmas() {
   const ErrorCovariance& p = filter_.covariance();
   out_.sigma_pos_ned_m = p.diagonal().head<3>().cwiseMax(0.0).cwiseSqrt();
+  out_.corr_ne = correlation(p(0, 1), out_.sigma_pos_ned_m.x(), out_.sigma_pos_ned_m.y());
   out_.sigma_yaw_rad = std::sqrt(std::max(p(8, 8), 0.0));
 }
 
-ImuSample Pipeline::calibrated(const ImuSample& raw) const {
+ImuSample Pipeline::calibrated(const ImuSample& raw, bool with_filter) const {
   ImuSample s = raw;
   s.dtheta_rad -= options_.gyro_bias_rad_s * s.dt_s;
   s.dvel_m_s -= options_.accel_bias_m_s2 * s.dt_s;
-  filter_.compensate(s);
+  if (with_filter) filter_.compensate(s);
   incrementToRate(s);
   return s;
 }
 
 Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
-  // Detection sees the sample corrected with the sensor errors known now.
-  const ImuSample s = calibrated(raw);
   Pending p{raw, {}, false};
   if (!rest_done_) {
+    // The rest's statistics from the fixed calibration only: the filter's estimates move while it
+    // converges (a tilt error is taken for an accelerometer bias first), and that movement would count
+    // as sensor noise (3x the imu300cc's accelerometer sigma with a 0.5 deg initial tilt error).
+    const ImuSample s = calibrated(raw, false);
     rest_.push_back(s);
     const Eigen::Matrix<double, 6, 1> y = sampleRates(s);
     const Eigen::Matrix<double, 6, 1> d = y - rest_mean_;
@@ -91,14 +99,23 @@ Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
     }
     if (s.time_s - start_time_s_ >= options_.rest_capture_s) finishRest();
   } else if (useResidual()) {
+    // Detection sees the sample corrected with the sensor errors known now.
+    const ImuSample s = calibrated(raw, true);
     const EpochEarth& e = strapdown_.lastEarth();
     const NavState& nav = strapdown_.state();
     p.detection = residual_.update(s, nav, e.gravity_m_s2, e.omega_ie_n,
                                    filter_.stillAccelResidualCov(nav, e.gravity_m_s2, s.dt_s),
                                    filter_.stillGyroResidualCov(s.dt_s));
     p.stationary = p.detection.stationary;
+    if (options_.statistical_second_opinion) {
+      // Fed with the fixed calibration only, like the rest its thresholds came from.
+      const bool still = detector_->update(calibrated(raw, false)).stationary;
+      if (still && !second_still_) second_still_since_s_ = s.time_s;
+      second_still_ = still;
+      p.stationary = p.stationary || (still && s.time_s - second_still_since_s_ >= options_.second_opinion_hold_s);
+    }
   } else {
-    p.detection = detector_->update(s);
+    p.detection = detector_->update(calibrated(raw, true));
     p.stationary = p.detection.stationary;
   }
   return p;
@@ -106,7 +123,7 @@ Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
 
 void Pipeline::process(const Pending& p, bool zupt) {
   // 1. Calibration: the applied bias window, then the filter's running sensor estimates.
-  const ImuSample s = calibrated(p.raw);
+  const ImuSample s = calibrated(p.raw, true);
   // 2. Mechanization.
   NavState nav = strapdown_.step(s);
   const EpochEarth& earth = strapdown_.lastEarth();

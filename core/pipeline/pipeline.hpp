@@ -45,6 +45,14 @@ struct PipelineOptions {
   // turns); without aiding, or with residual_detector off, by the statistical detector `detector`.
   bool residual_detector = true;
   ResidualDetectorOptions residual;
+  // The residual detector judges rest against the current attitude: once the tilt has gone wrong
+  // (a long leg on a noisy gyro) a real stop looks like motion, gets no ZUPT, and the tilt never
+  // recovers. The statistical detector needs no attitude, so with this on, a stop either detector
+  // sees counts; the statistical one only after its verdict has held `second_opinion_hold_s`, because
+  // it is blind to the slow creep at the ends of a gentle push (a ZUPT there teaches a false tilt).
+  // The filter's ZUPT innovation gate still rejects a "stop" at speed.
+  bool statistical_second_opinion = true;
+  double second_opinion_hold_s = 1.0;
   DetectorOptions detector;
   bool detector_from_rest = true;  // derive the statistical detector's thresholds from the start-of-run rest
   double rest_capture_s = 5.0;
@@ -64,6 +72,9 @@ struct PipelineOutput {
   bool aided = false;       // a measurement corrected this epoch
   bool zupt = false;        // zero-velocity updates were applied (stationary and the look-ahead agreed)
   Eigen::Vector3d sigma_pos_ned_m = Eigen::Vector3d::Constant(std::nan(""));  // NaN without aiding
+  // Correlation coefficient of the north and east position errors: with the sigmas, the horizontal
+  // error ellipse (a heading error moves position across the track, so N and E are far from independent).
+  double corr_ne = std::nan("");
   double sigma_yaw_rad = std::nan("");
   Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();  // total bias removed (calibration + filter)
   Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();
@@ -96,7 +107,8 @@ class Pipeline {
     DetectorOutput detection;
     bool stationary = false;
   };
-  ImuSample calibrated(const ImuSample& raw) const;
+  // The applied calibration, and with `with_filter` the filter's running sensor estimates.
+  ImuSample calibrated(const ImuSample& raw, bool with_filter) const;
   Pending detect(const ImuSample& raw);
   void process(const Pending& p, bool zupt);
   void drain(bool all);
@@ -109,6 +121,8 @@ class Pipeline {
   bool useResidual() const { return options_.residual_detector && options_.aiding != AidingMode::None; }
 
   std::optional<StationaryDetector> detector_;
+  bool second_still_ = false;
+  double second_still_since_s_ = 0.0;
   ResidualDetector residual_;
   std::vector<ImuSample> rest_;
   // Running mean and sum of squared deviations of the rest's rates (Welford), for provisional noise.

@@ -133,12 +133,12 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
       const auto& t = truths[k];
       const Eigen::Vector3d d = nedFromGeodetic(o.nav.position(), t.nav.position());
       const EulerAngles e = eulerFromDcm(o.nav.C_n_b), et = eulerFromDcm(t.nav.C_n_b);
-      std::fprintf(f, "%.3f %.2f %d %d %d %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.4f %.4f %.4f %.4f\n", t.nav.time_s,
+      std::fprintf(f, "%.3f %.2f %d %d %d %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.4f %.4f %.4f %.4f %.4f %.4f\n", t.nav.time_s,
                    o.detection.statistic, o.stationary, o.zupt, t.stationary, d.x(), d.y(), t.nav.vel_n_m_s.x(),
                    t.nav.vel_n_m_s.y(), o.nav.vel_n_m_s.x(), o.nav.vel_n_m_s.y(),
                    units::radToDeg(wrapPi(e.roll_rad - et.roll_rad)), units::radToDeg(wrapPi(e.pitch_rad - et.pitch_rad)),
                    units::radToDeg(wrapPi(e.yaw_rad - et.yaw_rad)), units::radToDeg(o.gyro_bias_rad_s.y() - t.gyro_bias_rad_s.y()),
-                   o.accel_bias_m_s2.x() - t.accel_bias_m_s2.x(), o.accel_bias_m_s2.y() - t.accel_bias_m_s2.y());
+                   o.accel_bias_m_s2.x() - t.accel_bias_m_s2.x(), o.accel_bias_m_s2.y() - t.accel_bias_m_s2.y(), o.sigma_pos_ned_m.x(), o.sigma_pos_ned_m.y());
     }
     if (f) std::fclose(f);
   }
@@ -161,7 +161,10 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
     if (k > 0) r.path_length_m += horizontal(truths[k].nav, truths[k - 1].nav);
     const Eigen::Vector3d sg = outputs[k].sigma_pos_ned_m;
     if (std::isfinite(sg.x()) && sg.x() > 0 && sg.y() > 0) {
-      const double nees = d.x() * d.x() / (sg.x() * sg.x()) + d.y() * d.y() / (sg.y() * sg.y());
+      // d^T P^-1 d with the 2x2 horizontal covariance (its correlation matters: see PipelineOutput).
+      const double rho = std::isfinite(outputs[k].corr_ne) ? outputs[k].corr_ne : 0.0;
+      const double zn = d.x() / sg.x(), ze = d.y() / sg.y();
+      const double nees = (zn * zn - 2.0 * rho * zn * ze + ze * ze) / std::max(1.0 - rho * rho, 1e-9);
       nees_sum += nees;
       r.mean_sigma_horizontal_m += std::hypot(sg.x(), sg.y()) / static_cast<double>(outputs.size());
       const double yaw_err = wrapPi(eulerFromDcm(outputs[k].nav.C_n_b).yaw_rad - eulerFromDcm(truths[k].nav.C_n_b).yaw_rad);
