@@ -213,7 +213,11 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
     for (int i = 0; i < 3; ++i) {
       const double n = noise_.gyro_white_rad_s_sqrt_hz(i);
       const double r = n * n / acc_dt_s_ + options_.zaru_floor_rad_s * options_.zaru_floor_rad_s;
-      scalarUpdate(unitRow(kGyroBias + i), rate(i) - expected(i), r);
+      // The x/y rates see heading only through correlations that the held ZUPT/NHC updates leave
+      // one-sided: let them move it and a 1.5 s stop turned the heading by up to 2.7 deg (rectangle,
+      // seed 16). The z rate keeps its heading correction: heading error is the z bias integrated
+      // since the last stop.
+      scalarUpdate(unitRow(kGyroBias + i), rate(i) - expected(i), r, i < 2 ? &headingHeld() : nullptr);
     }
     measured = true;
   }

@@ -152,8 +152,8 @@ ErrorCovariance applyErrorDynamics(const FilterRecord& r, const ErrorCovariance&
 // Phi P Phi^T + Q over the record's interval, with Phi = I + F dt.
 ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance& P);
 
-// 1 for every state, 0 for heading and the gyro z-row dK: the states no ZUPT/NHC corrects (see the
-// comment in the source); the smoother holds them too.
+// 1 for every state, 0 for heading and the gyro z-row dK: the states no ZUPT, NHC or x/y ZARU corrects
+// (see the comments in the source); the smoother holds them too.
 const ErrorVector& headingHeld();
 
 // Convert an error-state correction into a corrected navigation state (the closed-loop injection).

@@ -18,6 +18,13 @@ double correlation(double cov, double sigma_a, double sigma_b) {
   return sigma_a > 0.0 && sigma_b > 0.0 ? std::clamp(cov / (sigma_a * sigma_b), -1.0, 1.0) : 0.0;
 }
 
+// The second opinion is a GLRT whatever detector the operator chose: its |w|^2 term sees a steady
+// turn on the spot, which a variance test (and so a ZARU) would take for rest.
+DetectorOptions secondOpinionOptions(DetectorOptions o) {
+  o.kind = DetectorKind::Glrt;
+  return o;
+}
+
 // The aiding mode decides which measurements the filter uses.
 PipelineOptions normalized(PipelineOptions o) {
   o.aiding_options.nhc = o.aiding == AidingMode::ZuptNhc;
@@ -35,6 +42,7 @@ Pipeline::Pipeline(const PipelineOptions& options)
   if (!need_rest) {
     rest_done_ = true;
     detector_.emplace(options_.detector);
+    if (useResidual() && options_.statistical_second_opinion) second_opinion_.emplace(secondOpinionOptions(options_.detector));
   }
   if (options_.record_for_smoothing && options_.aiding != AidingMode::None) {
     smoother_.emplace();
@@ -54,6 +62,10 @@ void Pipeline::finishRest() {
   // Prime the detector's window with the end of the rest so it has a verdict at once.
   const std::size_t w = static_cast<std::size_t>(std::max(det.window, det.seed_range + 1));
   for (std::size_t i = rest_.size() > w ? rest_.size() - w : 0; i < rest_.size(); ++i) detector_->update(rest_[i]);
+  if (useResidual() && options_.statistical_second_opinion) {
+    second_opinion_.emplace(optionsFromRest(rest_, secondOpinionOptions(options_.detector)));
+    for (std::size_t i = rest_.size() > w ? rest_.size() - w : 0; i < rest_.size(); ++i) second_opinion_->update(rest_[i]);
+  }
   if (!options_.noise && rest_.size() >= 2) {
     const Eigen::Matrix<double, 6, 1> var = rest_m2_ / static_cast<double>(rest_.size() - 1);
     filter_.setNoise(ImuNoise::fromSampleVariance(var.head<3>(), var.tail<3>(), rest_.back().dt_s));
@@ -107,12 +119,14 @@ Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
                                    filter_.stillAccelResidualCov(nav, e.gravity_m_s2, s.dt_s),
                                    filter_.stillGyroResidualCov(s.dt_s));
     p.stationary = p.detection.stationary;
-    if (options_.statistical_second_opinion) {
+    if (second_opinion_) {
       // Fed with the fixed calibration only, like the rest its thresholds came from.
-      const bool still = detector_->update(calibrated(raw, false)).stationary;
+      const bool still = second_opinion_->update(calibrated(raw, false)).stationary;
       if (still && !second_still_) second_still_since_s_ = s.time_s;
       second_still_ = still;
-      p.stationary = p.stationary || (still && s.time_s - second_still_since_s_ >= options_.second_opinion_hold_s);
+      const bool near_still = p.detection.statistic < options_.second_opinion_max_ratio * p.detection.threshold;
+      p.stationary =
+          p.stationary || (still && near_still && s.time_s - second_still_since_s_ >= options_.second_opinion_hold_s);
     }
   } else {
     p.detection = detector_->update(calibrated(raw, true));

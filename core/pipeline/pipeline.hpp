@@ -47,12 +47,15 @@ struct PipelineOptions {
   ResidualDetectorOptions residual;
   // The residual detector judges rest against the current attitude: once the tilt has gone wrong
   // (a long leg on a noisy gyro) a real stop looks like motion, gets no ZUPT, and the tilt never
-  // recovers. The statistical detector needs no attitude, so with this on, a stop either detector
-  // sees counts; the statistical one only after its verdict has held `second_opinion_hold_s`, because
-  // it is blind to the slow creep at the ends of a gentle push (a ZUPT there teaches a false tilt).
-  // The filter's ZUPT innovation gate still rejects a "stop" at speed.
+  // recovers. A GLRT (Skog et al. 2010) needs no attitude, so with this on, a stop either detector
+  // sees counts, with two guards because a GLRT is blind to smooth pushes (a ZUPT in one teaches a
+  // false tilt): its verdict must have held `second_opinion_hold_s` (longer than the slow creep at
+  // the ends of a push), and the residual statistic must be within `second_opinion_max_ratio` of
+  // its threshold (a stop judged against a wrong tilt sits at 1-2x the threshold, a rolling cart at
+  // 10-1000x). The filter's ZUPT innovation gate still rejects a "stop" at speed.
   bool statistical_second_opinion = true;
   double second_opinion_hold_s = 1.0;
+  double second_opinion_max_ratio = 3.0;
   DetectorOptions detector;
   bool detector_from_rest = true;  // derive the statistical detector's thresholds from the start-of-run rest
   double rest_capture_s = 5.0;
@@ -121,6 +124,7 @@ class Pipeline {
   bool useResidual() const { return options_.residual_detector && options_.aiding != AidingMode::None; }
 
   std::optional<StationaryDetector> detector_;
+  std::optional<StationaryDetector> second_opinion_;
   bool second_still_ = false;
   double second_still_since_s_ = 0.0;
   ResidualDetector residual_;

@@ -16,6 +16,7 @@ struct Summary {
   std::vector<double> final_m, nees, mean_m, mean_sigma_m;
   double path_m = 0.0;
   double max_stop_yaw_drift_deg = 0.0;
+  double max_stop_yaw_growth_deg = 0.0;
 };
 
 Summary runSeeds(test::ZuptConfig c) {
@@ -29,6 +30,7 @@ Summary runSeeds(test::ZuptConfig c) {
     s.mean_sigma_m.push_back(r.mean_sigma_horizontal_m);
     s.path_m = r.path_length_m;
     s.max_stop_yaw_drift_deg = std::max(s.max_stop_yaw_drift_deg, r.max_stop_yaw_drift_deg);
+    s.max_stop_yaw_growth_deg = std::max(s.max_stop_yaw_growth_deg, r.max_stop_yaw_growth_deg);
   }
   return s;
 }
@@ -65,21 +67,38 @@ TEST(ZuptProof, SeedPushWithTheSmootherAndPresetNoise) {
   EXPECT_LE(worst, 0.15);
 }
 
-TEST(ZuptProof, RectangleLoopWithNonHolonomicConstraint) {
-  // 5 stop-and-go laps of 10 m x 5 m (150 m, ~5 min). Targets: median <= 2 %, 95th percentile <= 4 % of
-  // the distance travelled. A wheeled cart: ZUPT + ZARU at stops, NHC while rolling.
+namespace {
+// 5 stop-and-go laps of 10 m x 5 m (150 m, ~5 min). Targets: median <= 2 %, 95th percentile <= 4 % of
+// the distance travelled; heading drift during stops bounded by ZARU.
+void rectangleProof(AidingMode aiding, const char* name) {
   test::ZuptConfig c;
   c.scenario = "rectangle";
-  c.aiding = AidingMode::ZuptNhc;
+  c.aiding = aiding;
   const Summary s = runSeeds(c);
   const double path_m = s.path_m;
   const double med = test::median(s.final_m) / path_m, p95 = test::percentile(s.final_m, 0.95) / path_m;
   std::printf(
-      "rectangle zupt+nhc, 20 seeds: median %.2f %%, p95 %.2f %% of %.0f m; mean NEES median %.1f; "
-      "worst heading drift across a stop %.3f deg\n",
-      100 * med, 100 * p95, path_m, test::median(s.nees), s.max_stop_yaw_drift_deg);
+      "rectangle %s, 20 seeds: median %.2f %%, p95 %.2f %%, worst %.2f %% of %.0f m; mean NEES median %.1f; "
+      "heading across a 1.5 s stop: largest change %.2f deg, largest growth of |error| %.2f deg\n",
+      name, 100 * med, 100 * p95, 100 * *std::max_element(s.final_m.begin(), s.final_m.end()) / path_m, path_m,
+      test::median(s.nees), s.max_stop_yaw_drift_deg, s.max_stop_yaw_growth_deg);
   EXPECT_LE(med, 0.02);
   EXPECT_LE(p95, 0.04);
+  // A stop's ZARU may correct heading by the z bias integrated over the leg before it (1 sigma ~0.5 deg:
+  // 14 s at the 0.037 deg/s a 1 s ZARU leaves on this gyro's 0.54 deg/s per-sample noise), but must not
+  // turn it away from truth: |heading error| may grow by no more than 2 sigma of that.
+  EXPECT_LE(s.max_stop_yaw_growth_deg, 1.0);
+}
+}  // namespace
+
+TEST(ZuptProof, RectangleLoopWithNonHolonomicConstraint) {
+  // A wheeled cart: ZUPT + ZARU at stops, NHC while rolling.
+  rectangleProof(AidingMode::ZuptNhc, "zupt+nhc");
+}
+
+TEST(ZuptProof, RectangleLoopZuptOnly) {
+  // Stops alone, for a cart whose wheels may slip sideways.
+  rectangleProof(AidingMode::Zupt, "zupt");
 }
 
 TEST(ZuptProof, RectangleLoopSmoothed) {

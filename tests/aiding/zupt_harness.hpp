@@ -33,6 +33,7 @@ struct ZuptRun {
   double false_stationary = 0.0;  // fraction of moving samples (truth) the pipeline called stationary
   double missed_stationary = 0.0; // fraction of still samples it called moving
   double max_stop_yaw_drift_deg = 0.0;  // largest heading-error change across one truly still stretch
+  double max_stop_yaw_growth_deg = 0.0;  // largest growth of |heading error| across one (corrections shrink it)
   // Per output sample (after the start-of-run rest): horizontal position NEES (2 dof) and yaw NEES (1 dof).
   std::vector<double> nees_horizontal, nees_yaw;
 };
@@ -187,6 +188,8 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
     if (!at_rest && in_stop && truths[k - 1].nav.time_s - truths[stop_start].nav.time_s >= 1.0) {
       const double drift = units::radToDeg(std::abs(wrapPi(yawError(k - 1) - yawError(stop_start))));
       r.max_stop_yaw_drift_deg = std::max(r.max_stop_yaw_drift_deg, drift);
+      const double growth = units::radToDeg(std::abs(yawError(k - 1)) - std::abs(yawError(stop_start)));
+      r.max_stop_yaw_growth_deg = std::max(r.max_stop_yaw_growth_deg, growth);
     }
     in_stop = at_rest;
   }
