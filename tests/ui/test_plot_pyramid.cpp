@@ -2,7 +2,8 @@
 // and irregular sampling (jitter and gaps, which the column-end search must survive): every
 // column's min and max (values and times, exactly), first and last sample are in the reduced
 // polyline, nothing else is, for the whole range and zoomed/panned ranges, with and without the
-// min/max pyramid; the pyramid's blocks equal brute-force min/max, built at once or on append.
+// min/max pyramid; the pyramid's blocks equal brute-force min/max, built at once or on append; the
+// column cache changes nothing while streaming, panning, zooming or after a new generation.
 #include <QTest>
 #include <algorithm>
 #include <cmath>
@@ -167,6 +168,105 @@ class PlotPyramidTest : public QObject {
     }
     QVERIFY(spikes > 1000);
     QVERIFY(out.size() <= 4 * 802 + 2);
+  }
+
+  void cachedColumnsEqualFreshOnes() {
+    // A stream growing in uneven batches, viewed whole at a stepped column width (as TimePlot does):
+    // with the column cache the output is exactly the fresh reduction's, and the cache holds most
+    // of the view's columns (it is really used). Then random pans and zooms of the whole run, with
+    // integer column counts (compared with the brute force too) and stepped widths.
+    const Series s = randomSeries(200003, 21u);
+    MinMaxPyramid pyramid;
+    sd::ui::ColumnCache cache;
+    std::mt19937 rng(8u);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::size_t n = 20000;
+    int frames = 0;
+    while (n < s.t.size()) {
+      pyramid.update(s.y.data(), n);
+      const double t0 = s.t.front(), t1 = s.t[n - 1];
+      const double w = sd::ui::latticeWidth(t0, t1, 777);
+      QList<QPointF> fresh, cached;
+      YRange rf, rc;
+      sd::ui::reduceOnLattice(s.t.data(), s.y.data(), n, t0, t1, w, (t1 - t0) / w, fresh, rf, &pyramid);
+      sd::ui::reduceOnLattice(s.t.data(), s.y.data(), n, t0, t1, w, (t1 - t0) / w, cached, rc, &pyramid, &cache, 1);
+      QCOMPARE(cached, fresh);
+      QCOMPARE(rc.min, rf.min);
+      QCOMPARE(rc.max, rf.max);
+      if (++frames > 3) QVERIFY(cache.columns() > 700);
+      n += 7 + static_cast<std::size_t>(u(rng) * (u(rng) < 0.1 ? 20000 : 300));
+    }
+    n = s.t.size();
+    pyramid.update(s.y.data(), n);
+    const double a = s.t.front(), b = s.t.back();
+    double t0 = a + 0.3 * (b - a), span = 60.0;
+    int columns = 400;
+    sd::ui::ColumnCache cache2;  // one cache per width rule (a cache holds one width)
+    for (int k = 0; k < 80; ++k) {
+      // Mostly small pans either way at a fixed zoom (the cache's case: view edges cut columns kept
+      // whole earlier), sometimes a zoom (new width) or a jump.
+      const double r = u(rng);
+      if (r < 0.1) {
+        span = (b - a) * std::pow(10.0, -2.5 * u(rng));
+        columns = 100 + static_cast<int>(1400 * u(rng));
+      } else if (r < 0.15) {
+        t0 = a + u(rng) * (b - a);
+      } else {
+        t0 += (u(rng) - 0.5) * 0.1 * span;
+      }
+      for (const bool stepped : {false, true}) {
+        const double w = stepped ? sd::ui::latticeWidth(t0, t0 + span, columns) : span / columns;
+        const double cols = stepped ? span / w : static_cast<double>(columns);
+        QList<QPointF> fresh, cached;
+        YRange rf, rc;
+        sd::ui::reduceOnLattice(s.t.data(), s.y.data(), n, t0, t0 + span, w, cols, fresh, rf, &pyramid);
+        sd::ui::reduceOnLattice(s.t.data(), s.y.data(), n, t0, t0 + span, w, cols, cached, rc, &pyramid,
+                                stepped ? &cache : &cache2, 1);
+        QCOMPARE(cached, fresh);
+        QCOMPARE(rc.valid, rf.valid);
+        QCOMPARE(rc.min, rf.min);
+        QCOMPARE(rc.max, rf.max);
+        if (!stepped) QCOMPARE(cached, bruteForce(s, t0, t0 + span, columns));
+      }
+    }
+    // New values on the same time column under a new generation (a re-run), same view: nothing
+    // stale is drawn (with the old generation every column would come from the cache).
+    Series other = s;
+    for (float& v : other.y) v = -2.0f * v;
+    MinMaxPyramid other_pyramid;
+    other_pyramid.update(other.y.data(), other.y.size());
+    const double w = sd::ui::latticeWidth(a, b, 900);
+    QList<QPointF> before, fresh, cached;
+    YRange r0, rf, rc;
+    sd::ui::reduceOnLattice(s.t.data(), s.y.data(), n, a, b, w, (b - a) / w, before, r0, &pyramid, &cache, 1);
+    sd::ui::reduceOnLattice(other.t.data(), other.y.data(), n, a, b, w, (b - a) / w, fresh, rf, &other_pyramid);
+    sd::ui::reduceOnLattice(other.t.data(), other.y.data(), n, a, b, w, (b - a) / w, cached, rc, &other_pyramid,
+                            &cache, 2);
+    QCOMPARE(cached, fresh);
+    QVERIFY(cached != before);
+  }
+
+  void latticeWidthSteps() {
+    // Never wider than a pixel column, at most 2^(1/16) finer; constant while a span grows a little.
+    std::mt19937 rng(4u);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double step = std::exp2(1.0 / 16.0);
+    for (int k = 0; k < 1000; ++k) {
+      const double span = std::pow(10.0, 6.0 * u(rng) - 2.0);
+      const int columns = 1 + static_cast<int>(2000 * u(rng));
+      const double w = sd::ui::latticeWidth(5.0, 5.0 + span, columns);
+      QVERIFY(w <= span / columns);
+      QVERIFY(w > span / columns / step * (1.0 - 1e-12));
+    }
+    // An hour streaming at 30 frames a second: the width changes about every 4.4 % of growth.
+    int changes = 0;
+    double last = sd::ui::latticeWidth(0.0, 3600.0, 1534);
+    for (double t1 = 3600.0; t1 < 3760.0; t1 += 1.0 / 30.0) {
+      const double w = sd::ui::latticeWidth(0.0, t1, 1534);
+      if (w != last) ++changes;
+      last = w;
+    }
+    QVERIFY(changes <= 1);
   }
 
   void pyramidBlocksAreBruteForceMinMax() {

@@ -1,9 +1,14 @@
-// The pixel-column reduction: bounded output, spikes kept, lattice anchored to absolute time.
+// The pixel-column reduction: bounded output, spikes kept, lattice anchored to absolute time; the
+// plots' self-drawn axes: ticks, labels and positions follow the ranges shown.
 #include <QTest>
 #include <cmath>
 #include <vector>
 
+#include "ui/plot/axis_layer.hpp"
+#include "ui/plot/history.hpp"
 #include "ui/plot/reduce.hpp"
+#include "ui/plot/time_axis.hpp"
+#include "ui/plot/time_plot.hpp"
 #include "ui/plot/trace_layer.hpp"
 
 using sd::ui::reduceToColumns;
@@ -139,7 +144,76 @@ class PlotReduceTest : public QObject {
     for (qsizetype k = 1; k < line.size(); ++k)
       if (std::floor(line[k].x()) == std::floor(line[k - 1].x())) QCOMPARE(line[k].x(), line[k - 1].x());
   }
+
+  // A TimePlot's axes (drawn by AxisLayer, not Qt Charts): the value range holds the data with the
+  // 6 % padding; the value ticks are every multiple of a 1/2/5 x 10^k step inside it (3 to 8 of
+  // them), labelled %.4g, at the pixel the trace mapping gives that value; the time ticks likewise
+  // (%.6g, about 6 intervals) and they follow a zoom; a log plot ticks the decades, labelled %g.
+  void axesFollowTheRanges() {
+    sd::ui::History h(2);
+    for (int i = 0; i <= 2000; ++i) {
+      const float v[2] = {static_cast<float>(3.0 * std::sin(i / 100.0)),
+                          static_cast<float>(std::pow(10.0, -2.0 + 4.0 * i / 2000.0))};
+      h.append(i * 0.01, v);
+    }
+    sd::ui::TimeAxis axis;
+    axis.setExtent(0.0, 20.0);
+    sd::ui::TimePlot plot(&axis, QStringLiteral("angle [deg]"), QStringLiteral("deg"));
+    plot.addSeries({QStringLiteral("a"), &h, 0, Qt::red});
+    sd::ui::TimePlot logp(&axis, QStringLiteral("statistic"), QString(), true);
+    logp.addSeries({QStringLiteral("s"), &h, 1, Qt::blue});
+    for (sd::ui::TimePlot* p : {&plot, &logp}) {
+      p->resize(800, 300);
+      p->show();
+      QVERIFY(QTest::qWaitForWindowExposed(p));
+      p->refresh();
+    }
+    const QRectF area = plot.chart()->plotArea();
+    const auto [lo, hi] = plot.yRange();
+    const double data_lo = -3.0, data_hi = 3.0;  // the sine's extremes (sampled to 1e-4)
+    QVERIFY(lo <= data_lo && hi >= data_hi);
+    QVERIFY(hi - lo <= (data_hi - data_lo) * 1.13);
+    const auto& values = plot.axes().valueTicks();
+    QVERIFY(values.size() >= 3 && values.size() <= 8);
+    const double step = values[1] - values[0];
+    const double mant = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+    QVERIFY(std::abs(mant - 1.0) < 1e-9 || std::abs(mant - 2.0) < 1e-9 || std::abs(mant - 5.0) < 1e-9);
+    QVERIFY(values.front() - step < lo && values.back() + step > hi);
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      QVERIFY(values[k] >= lo && values[k] <= hi);
+      QVERIFY(std::abs(values[k] / step - std::round(values[k] / step)) < 1e-9);  // anchored at 0
+      const auto& tick = plot.axes().yTicks()[k];
+      QCOMPARE(tick.label.text(), QString::asprintf("%.4g", values[k]));
+      QVERIFY(std::abs(tick.pos - (area.bottom() - (values[k] - lo) / (hi - lo) * area.height())) < 1e-9);
+    }
+    auto checkTime = [&](double t0, double t1, double step_s) {
+      const auto& xs = plot.axes().xTicks();
+      QCOMPARE(static_cast<double>(xs.size()), std::floor(t1 / step_s + 1e-9) - std::ceil(t0 / step_s - 1e-9) + 1.0);
+      for (const auto& tick : xs) {
+        const double t = t0 + (tick.pos - area.left()) / area.width() * (t1 - t0);
+        QVERIFY(std::abs(t / step_s - std::round(t / step_s)) < 1e-6);
+        QCOMPARE(tick.label.text(), QString::asprintf("%.6g", std::round(t / step_s) * step_s));
+      }
+    };
+    checkTime(0.0, 20.0, 2.0);  // 20 s / 6 = 3.3: step 2
+    axis.setRange(5.0, 6.0);
+    plot.refresh();
+    checkTime(5.0, 6.0, 0.2);   // 1 s / 6 = 0.17: step 0.2
+    // Log: data 0.01 .. 100 shown over [0.01 / 1.5, 100 x 1.5]: the five decades, labelled %g.
+    const auto [llo, lhi] = logp.yRange();
+    QVERIFY(std::abs(llo - 0.01 / 1.5) < 1e-6 && std::abs(lhi - 150.0) < 1e-3);
+    const auto& decades = logp.axes().valueTicks();
+    QCOMPARE(decades.size(), std::size_t{5});
+    const char* const labels[] = {"0.01", "0.1", "1", "10", "100"};
+    const QRectF larea = logp.chart()->plotArea();
+    for (std::size_t k = 0; k < decades.size(); ++k) {
+      QCOMPARE(logp.axes().yTicks()[k].label.text(), QString::fromLatin1(labels[k]));
+      const double expect = larea.bottom() - (std::log10(decades[k]) - std::log10(llo)) /
+                                                 (std::log10(lhi) - std::log10(llo)) * larea.height();
+      QVERIFY(std::abs(logp.axes().yTicks()[k].pos - expect) < 1e-6);
+    }
+  }
 };
 
-QTEST_GUILESS_MAIN(PlotReduceTest)
+QTEST_MAIN(PlotReduceTest)
 #include "test_plot_reduce.moc"

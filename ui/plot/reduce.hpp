@@ -58,4 +58,44 @@ class MinMaxPyramid {
 void reduceToColumns(const double* t, const float* y, std::size_t n, double t0, double t1, int columns,
                      QList<QPointF>& out, YRange& visible, const MinMaxPyramid* pyramid = nullptr);
 
+// The reduced columns of one series from earlier frames, by lattice index. A column is kept once a
+// later sample exists (appends cannot change it); the column holding the newest sample and columns
+// cut by the view's edges are reduced afresh. Valid for one column width and one History
+// generation (data up to a size seen before unchanged); anything else clears it. With a width that
+// stays put between frames (latticeWidth) a streaming or panning frame reduces only its new columns.
+class ColumnCache {
+ public:
+  void clear();
+  std::size_t columns() const;  // columns held (for tests)
+
+ private:
+  friend void reduceOnLattice(const double*, const float*, std::size_t, double, double, double, double,
+                              QList<QPointF>&, YRange&, const MinMaxPyramid*, ColumnCache*, std::uint64_t);
+  static constexpr std::uint32_t kEmpty = 0xffffffffu;
+  struct Entry {
+    std::uint32_t begin = kEmpty, end = 0;  // sample range [begin, end)
+    int points = 0;
+    QPointF p[4];  // what the column emits (data coordinates)
+  };
+  Entry* slot(std::int64_t k);  // grows the window to hold lattice column k
+  void trim(std::int64_t k_lo, std::int64_t k_hi);
+  double w_ = 0.0;
+  std::uint64_t generation_ = 0;
+  std::int64_t base_ = 0;  // lattice index of entries_[0]
+  std::vector<Entry> entries_;
+};
+
+// The column width for `columns` pixel columns over [t0, t1]: the largest power of 2^(1/16) not
+// above (t1 - t0) / columns. It changes in steps of 4.4 %, so the lattice (and a ColumnCache) stays
+// fixed while a full view grows with the data, and columns are never wider than a pixel (up to
+// 4.4 % more columns than pixels: the same coverage, a few more points).
+double latticeWidth(double t0, double t1, int columns);
+
+// reduceToColumns with the column width w given (columns = (t1 - t0) / w, possibly fractional) and
+// an optional cache of earlier frames' columns (`generation`: the History's); the output is the same
+// with or without the cache.
+void reduceOnLattice(const double* t, const float* y, std::size_t n, double t0, double t1, double w,
+                     double columns, QList<QPointF>& out, YRange& visible, const MinMaxPyramid* pyramid,
+                     ColumnCache* cache = nullptr, std::uint64_t generation = 0);
+
 }  // namespace sd::ui

@@ -4,7 +4,6 @@
 #include <QGraphicsLineItem>
 #include <QGraphicsPathItem>
 #include <QFontMetricsF>
-#include <QLogValueAxis>
 #include <QMouseEvent>
 #include <QRubberBand>
 #include <QValueAxis>
@@ -13,6 +12,7 @@
 #include <cmath>
 
 #include "ui/annotation_model.hpp"
+#include "ui/plot/axis_layer.hpp"
 #include "ui/plot/reduce.hpp"
 #include "ui/plot/trace_layer.hpp"
 
@@ -23,27 +23,6 @@ namespace {
 // readout line (top).
 constexpr double kLeft = 66, kRight = 12, kTop = 20, kBottom = 38;
 
-// A round tick step (1, 2, 5 x 10^k) giving about `ticks` intervals.
-double niceStep(double span, int ticks) {
-  const double raw = span / ticks;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  const double m = raw / p;
-  return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
-}
-
-// Range and tick step in the order that never asks for more ticks than either end state: a wide
-// range with the previous (fine) step would briefly lay out thousands of labels.
-void setRangeAndStep(QValueAxis* a, double lo, double hi, double step) {
-  a->setTickAnchor(0.0);
-  if (step > a->tickInterval()) {
-    a->setTickInterval(step);
-    a->setRange(lo, hi);
-  } else {
-    a->setRange(lo, hi);
-    a->setTickInterval(step);
-  }
-}
-
 void styleAxis(QAbstractAxis* a, const QString& title) {
   QFont f = a->labelsFont();
   f.setPointSizeF(8.0);
@@ -52,62 +31,6 @@ void styleAxis(QAbstractAxis* a, const QString& title) {
   a->setTitleText(title);
 }
 }  // namespace
-
-// The time axis under the plot area: grid lines, tick labels (%.6g, ticks on multiples of a round
-// step anchored at 0) and the title, painted with drawText. A QValueAxis re-creates and lays out an
-// HTML text item per label on every range change: 0.5 ms a plot a frame while the range follows
-// the data (measured).
-class TimeTicks : public QGraphicsItem {
- public:
-  explicit TimeTicks(QGraphicsItem* parent) : QGraphicsItem(parent) { setAcceptedMouseButtons(Qt::NoButton); }
-  void setStyle(const QFont& font, const QColor& text, const QPen& grid) {
-    font_ = font;
-    text_ = text;
-    grid_ = grid;
-    grid_.setCosmetic(true);
-    update();
-  }
-  void setRange(const QRectF& area, double t0, double t1) {
-    if (area == area_ && t0 == t0_ && t1 == t1_) return;
-    if (area != area_) prepareGeometryChange();
-    area_ = area;
-    t0_ = t0;
-    t1_ = t1;
-    ticks_.clear();
-    const double step = niceStep(t1 - t0, 6);
-    for (double k = std::ceil(t0 / step); k * step <= t1; k += 1.0) {
-      const double t = k * step;
-      ticks_.push_back({area.left() + (t - t0) / (t1 - t0) * area.width(),
-                        QString::asprintf("%.6g", std::abs(t) < 1e-9 * step ? 0.0 : t)});
-    }
-    update();
-  }
-  QRectF boundingRect() const override { return area_.adjusted(-40, 0, 40, kBottom); }
-  void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
-    p->save();
-    p->setPen(grid_);
-    for (const Tick& t : ticks_) p->drawLine(QLineF(t.x, area_.top(), t.x, area_.bottom()));
-    p->setFont(font_);
-    p->setPen(text_);
-    for (const Tick& t : ticks_)
-      p->drawText(QRectF(t.x - 40, area_.bottom() + 5, 80, 14), Qt::AlignHCenter | Qt::AlignTop, t.label);
-    p->drawText(QRectF(area_.left(), area_.bottom() + 21, area_.width(), 16), Qt::AlignHCenter | Qt::AlignTop,
-                QStringLiteral("time [s]"));
-    p->restore();
-  }
-
- private:
-  struct Tick {
-    double x;
-    QString label;
-  };
-  QRectF area_;
-  double t0_ = 0, t1_ = 0;
-  std::vector<Tick> ticks_;
-  QFont font_;
-  QColor text_;
-  QPen grid_;
-};
 
 // The readout line above the plot area: coloured squares and plain text, painted with drawText (a
 // QGraphicsTextItem re-parses and lays out HTML on every change, i.e. every frame while streaming).
@@ -174,22 +97,15 @@ TimePlot::TimePlot(TimeAxis* axis, const QString& y_title, const QString& unit, 
   setMinimumSize(260, 140);
   setMouseTracking(true);
 
-  x_ticks_ = new TimeTicks(c);
-  x_ticks_->setZValue(40);  // with Qt's grid, below the traces
-  if (log_y_) {
-    auto* y = new QLogValueAxis;
-    y->setLabelFormat(QStringLiteral("%g"));
-    y->setBase(10.0);
-    y->setMinorTickCount(0);
-    y_axis_ = y;
-  } else {
-    auto* y = new QValueAxis;
-    y->setTickType(QValueAxis::TicksDynamic);
-    y->setLabelFormat(QStringLiteral("%.4g"));
-    y_axis_ = y;
-  }
-  styleAxis(y_axis_, y_title);
-  c->addAxis(y_axis_, Qt::AlignLeft);
+  axes_ = new AxisLayer(c);
+  axes_->setZValue(40);  // below the traces
+  axes_->setMargins(kLeft, kBottom);
+  axes_->setTitles(QStringLiteral("time [s]"), y_title);
+  // Never shown and never given a range: it only carries the chart theme's fonts and pens.
+  theme_axis_ = new QValueAxis;
+  styleAxis(theme_axis_, y_title);
+  c->addAxis(theme_axis_, Qt::AlignLeft);
+  theme_axis_->setVisible(false);
 
   traces_ = new TraceLayer(c);
   traces_->setZValue(50);  // above the grid, below the overlays
@@ -208,7 +124,7 @@ TimePlot::TimePlot(TimeAxis* axis, const QString& y_title, const QString& unit, 
 }
 
 void TimePlot::addSeries(const SeriesSpec& spec) {
-  series_.push_back({spec, {}});
+  series_.push_back({spec, {}, {}});
   traces_->resize(series_.size());
   have_drawn_ = false;
   applyPens();
@@ -220,11 +136,10 @@ void TimePlot::setDark(bool dark) {
   chart()->legend()->hide();
   chart()->setBackgroundRoundness(0);
   const QColor fg = dark ? QColor(220, 220, 220) : QColor(30, 30, 30);
-  styleAxis(y_axis_, y_axis_->titleText());
-  y_axis_->setLabelsColor(fg);
-  y_axis_->setTitleBrush(fg);
-  x_ticks_->setStyle(y_axis_->labelsFont(), fg, y_axis_->gridLinePen());
-  readout_->setStyle(y_axis_->labelsFont(), fg);
+  styleAxis(theme_axis_, axes_->yTitle());
+  theme_axis_->setVisible(false);
+  axes_->setStyle(theme_axis_->labelsFont(), fg, theme_axis_->gridLinePen(), theme_axis_->linePen());
+  readout_->setStyle(theme_axis_->labelsFont(), fg);
   shade_->setColor(dark ? QColor(90, 200, 120, 55) : QColor(40, 160, 80, 45));
   ranges_->setColor(dark ? QColor(240, 180, 60, 45) : QColor(230, 150, 20, 40));
   marks_->setPen(QPen(dark ? QColor(255, 190, 70) : QColor(200, 110, 0), 1.0));
@@ -271,30 +186,27 @@ void TimePlot::refresh() {
   }
   drawn_ = std::move(key);
   have_drawn_ = true;
-  const int columns = std::max(1, static_cast<int>(area.width()));
+  // A column width in steps (latticeWidth): while it holds, the columns' caches make a frame reduce
+  // only the columns with new data (streaming) or newly in view (panning).
+  const double w = latticeWidth(t0, t1, std::max(1, static_cast<int>(area.width())));
   YRange yr;
   last_points_ = 0;
   for (auto& b : series_) {
     b.points.clear();
     const History& h = *b.spec.history;
     if (!h.empty())
-      reduceToColumns(h.time().data(), h.channel(b.spec.channel).data(), h.size(), t0, t1, columns, b.points, yr,
-                      &h.pyramid(b.spec.channel));
+      reduceOnLattice(h.time().data(), h.channel(b.spec.channel).data(), h.size(), t0, t1, w, (t1 - t0) / w,
+                      b.points, yr, &h.pyramid(b.spec.channel), &b.columns, h.generation());
     last_points_ += static_cast<int>(b.points.size());
   }
-  x_ticks_->setRange(area, t0, t1);
   double lo = yr.valid ? yr.min : 0.0, hi = yr.valid ? yr.max : 1.0;
-  // The y range actually shown, for the pixel mapping below (log axes map log10 linearly).
-  double y_lo = 0.0, y_hi = 1.0;
   if (log_y_) {
     // At most six decades below the top: zeros (detector not yet running) must not stretch the axis.
     hi = std::max(hi, 1e-3);
     lo = std::max(lo, hi * 1e-6);
     hi = std::max(hi, lo * 10.0);
-    auto* y = static_cast<QLogValueAxis*>(y_axis_);
-    if (!(y->min() == lo / 1.5 && y->max() == hi * 1.5)) y->setRange(lo / 1.5, hi * 1.5);
-    y_lo = std::log10(y->min());
-    y_hi = std::log10(y->max());
+    y_lo_ = lo / 1.5;
+    y_hi_ = hi * 1.5;
   } else {
     if (hi - lo < min_y_span_) {
       const double mid = 0.5 * (lo + hi);
@@ -302,17 +214,19 @@ void TimePlot::refresh() {
       hi = mid + 0.5 * min_y_span_;
     }
     // Hysteresis: keep the current y range while the data fits in it and fills at least 2/3 of it, so
-    // panning does not relayout the axis every frame (a range change costs milliseconds).
-    auto* y = static_cast<QValueAxis*>(y_axis_);
-    const double cur_lo = y->min(), cur_hi = y->max();
-    const bool keep = lo >= cur_lo && hi <= cur_hi && (hi - lo) >= 0.66 * (cur_hi - cur_lo) / 1.12;
+    // panning does not rescale the traces every frame.
+    const bool keep = have_y_ && lo >= y_lo_ && hi <= y_hi_ && (hi - lo) >= 0.66 * (y_hi_ - y_lo_) / 1.12;
     if (!keep) {
       const double pad = 0.06 * (hi - lo);
-      setRangeAndStep(y, lo - pad, hi + pad, niceStep(hi - lo + 2 * pad, 4));
+      y_lo_ = lo - pad;
+      y_hi_ = hi + pad;
+      y_step_ = niceStep(hi - lo + 2 * pad, 4);
     }
-    y_lo = y->min();
-    y_hi = y->max();
   }
+  have_y_ = true;
+  axes_->setRanges(area, t0, t1, y_lo_, y_hi_, y_step_, log_y_);
+  // The y range shown, for the pixel mapping below (log axes map log10 linearly).
+  const double y_lo = log_y_ ? std::log10(y_lo_) : y_lo_, y_hi = log_y_ ? std::log10(y_hi_) : y_hi_;
   // Data to chart pixels, as Qt Charts maps its own series (XYDomain: linear in x and in y or log10 y).
   const double sx = area.width() / (t1 - t0), sy = area.height() / (y_hi - y_lo);
   traces_->setArea(area);

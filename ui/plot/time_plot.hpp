@@ -1,11 +1,12 @@
 #pragma once
-// A time-series plot that draws from in-memory histories: Qt Charts draws the frame, axes and grid;
-// the traces are one QGraphicsItem (TraceLayer) of pixel polylines. Each refresh() reduces every
-// series to first/min/max/last per pixel column (reduce.hpp, O(pixels x levels) with the history's
-// min/max pyramid) and maps it to pixels once. A QLineSeries would instead rebuild a QPainterPath and
-// stroke its hover shape on every replace(): a third of a frame for 21 series (measured, docs/gui.md).
-// A refresh whose inputs (history revisions, time range, plot size) did not change skips the
-// reduction. Axis ranges are set once per frame, by us, only when they change. Antialiasing,
+// A time-series plot that draws from in-memory histories: Qt Charts draws the background; the axes
+// and grid are one QGraphicsItem (AxisLayer), the traces another (TraceLayer) of pixel polylines.
+// Each refresh() reduces every series to first/min/max/last per lattice column (reduce.hpp,
+// O(pixels x levels) with the history's min/max pyramid; columns of earlier frames come from a
+// per-series ColumnCache) and maps it to pixels once. A QLineSeries would instead rebuild a
+// QPainterPath and stroke its hover shape on every replace(): a third of a frame for 21 series
+// (measured, docs/gui.md). A refresh whose inputs (history revisions, time range, plot size) did not
+// change skips the reduction; axis ticks are recomputed only when a range changes. Antialiasing,
 // animations and OpenGL are off (see ../shared/notes/gui-and-threading.md). The plot area has fixed
 // margins so the time axes of stacked plots line up and label width changes never relayout the chart.
 //
@@ -23,7 +24,6 @@
 #include "ui/plot/history.hpp"
 #include "ui/plot/time_axis.hpp"
 
-class QAbstractAxis;
 class QGraphicsLineItem;
 class QGraphicsPathItem;
 class QRubberBand;
@@ -32,9 +32,9 @@ class QValueAxis;
 namespace sd::ui {
 
 class AnnotationModel;
+class AxisLayer;
 class ReadoutItem;
 class RectLayer;
-class TimeTicks;
 class TraceLayer;
 
 struct SeriesSpec {
@@ -72,6 +72,9 @@ class TimePlot : public QChartView {
   // Points drawn in the last refresh that reduced (all series).
   int lastPointCount() const { return last_points_; }
   const QString& readoutText() const { return readout_text_; }
+  // The axes as drawn (ticks, labels) and the value range shown, as of the last reducing refresh.
+  const AxisLayer& axes() const { return *axes_; }
+  std::pair<double, double> yRange() const { return {y_lo_, y_hi_}; }
 
  Q_SIGNALS:
   void cursorMoved(double t_s);
@@ -88,6 +91,7 @@ class TimePlot : public QChartView {
   struct Bound {
     SeriesSpec spec;
     QList<QPointF> points;  // reduced, data coordinates (reused between frames)
+    ColumnCache columns;    // reduced columns of earlier frames
   };
   // What the traces were last reduced from: equal keys draw the same traces.
   struct Key {
@@ -111,8 +115,10 @@ class TimePlot : public QChartView {
   TraceLayer* traces_;
   Key drawn_;
   bool have_drawn_ = false;
-  TimeTicks* x_ticks_;  // the time axis: drawn by us (a Qt Charts axis relayouts HTML labels)
-  QAbstractAxis* y_axis_;
+  AxisLayer* axes_;          // both axes and the grid, drawn by us (axis_layer.hpp)
+  QValueAxis* theme_axis_;   // hidden: the chart theme's fonts and pens for axes_
+  double y_lo_ = 0.0, y_hi_ = 1.0, y_step_ = 0.25;  // the value range shown and its tick step
+  bool have_y_ = false;
   const Intervals* stationary_ = nullptr;
   const AnnotationModel* annotations_ = nullptr;
   std::function<QString(double)> extra_readout_;
