@@ -145,6 +145,44 @@ class PlotReduceTest : public QObject {
       if (std::floor(line[k].x()) == std::floor(line[k - 1].x())) QCOMPARE(line[k].x(), line[k - 1].x());
   }
 
+  // History columns grow without moving (no copy, no reallocation spike): the data pointer of a
+  // column is the same after 2^21 appends (past the doublings at 2^19 and 2^20 that a vector would
+  // copy at), every value is intact, the memory held follows the size (pages written, not a
+  // doubled capacity), a copy is independent, and reset empties it.
+  void historyColumnsNeverMove() {
+    sd::ui::History h(1);
+    float v = 0.0f;
+    h.append(0.0, {&v, 1});
+    const float* first = h.channel(0).data();
+    const double* first_t = h.time().data();
+    constexpr std::size_t n = std::size_t{1} << 21;
+    for (std::size_t i = 1; i < n; ++i) {
+      v = static_cast<float>(i);
+      h.append(static_cast<double>(i) / 207.0, {&v, 1});
+    }
+    QCOMPARE(h.size(), n);
+    if (h.channel(0).mapped()) {
+      QCOMPARE(h.channel(0).data(), first);
+      QCOMPARE(h.time().data(), first_t);
+      // 12 bytes a sample for the columns plus ~1.07 for the pyramid; a doubling vector would hold
+      // up to 24: within 1 % of the size-based figure.
+      const double per_sample = static_cast<double>(h.bytes()) / static_cast<double>(n);
+      QVERIFY2(per_sample < 12.0 * 1.01 + 1.2, qPrintable(QString::number(per_sample)));
+    }
+    for (std::size_t i = 0; i < n; i += 4099) {
+      QCOMPARE(h.channel(0)[i], static_cast<float>(i));
+      QCOMPARE(h.time()[i], static_cast<double>(i) / 207.0);
+    }
+    const sd::ui::History copy = h;
+    h.reset(1);
+    QVERIFY(h.empty());
+    QCOMPARE(copy.size(), n);
+    QCOMPARE(copy.channel(0).back(), static_cast<float>(n - 1));
+    v = 7.0f;
+    h.append(1.0, {&v, 1});
+    QCOMPARE(h.channel(0).back(), 7.0f);
+  }
+
   // A TimePlot's axes (drawn by AxisLayer, not Qt Charts): the value range holds the data with the
   // 6 % padding; the value ticks are every multiple of a 1/2/5 x 10^k step inside it (3 to 8 of
   // them), labelled %.4g, at the pixel the trace mapping gives that value; the time ticks likewise

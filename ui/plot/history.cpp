@@ -36,8 +36,8 @@ std::size_t History::nearest(double t_s) const {
 }
 
 std::size_t History::bytes() const {
-  std::size_t b = time_.capacity() * sizeof(double);
-  for (const auto& c : channels_) b += c.capacity() * sizeof(float);
+  std::size_t b = time_.bytes();
+  for (const auto& c : channels_) b += c.bytes();
   for (const auto& p : pyramids_) b += p.bytes();
   return b;
 }

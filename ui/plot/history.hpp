@@ -4,6 +4,8 @@
 // Values are float: 24 bits are far finer than a pixel (a plot is < 2^11 pixels high) and halve the
 // memory of a 1-hour 207 Hz run. Time stays double: an hour at float resolution (0.24 ms at 3600 s)
 // would blur the 4.8 ms sample spacing that cursor lookups and the column lattice rely on.
+// Columns are StableArrays: growing never copies or moves them (no reallocation spikes in a long
+// live session), and the pointers reduce works on stay valid between appends.
 
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "ui/plot/reduce.hpp"
+#include "ui/plot/stable_array.hpp"
 
 namespace sd::ui {
 
@@ -29,18 +32,18 @@ class History {
   std::uint64_t revision() const { return revision_; }
   // Changes with every reset only: data up to a size seen before is unchanged while it holds.
   std::uint64_t generation() const { return generation_; }
-  const std::vector<double>& time() const { return time_; }
-  const std::vector<float>& channel(int c) const { return channels_[static_cast<std::size_t>(c)]; }
+  const StableArray<double>& time() const { return time_; }
+  const StableArray<float>& channel(int c) const { return channels_[static_cast<std::size_t>(c)]; }
   // Min/max pyramid of channel c (kept up to date by append).
   const MinMaxPyramid& pyramid(int c) const { return pyramids_[static_cast<std::size_t>(c)]; }
   // Index of the sample nearest t_s (size() when empty).
   std::size_t nearest(double t_s) const;
-  // Bytes held (capacity), for the memory benchmark.
+  // Bytes held (pages written, or heap capacity), for the memory benchmark.
   std::size_t bytes() const;
 
  private:
-  std::vector<double> time_;
-  std::vector<std::vector<float>> channels_;
+  StableArray<double> time_;
+  std::vector<StableArray<float>> channels_;
   std::vector<MinMaxPyramid> pyramids_;
   std::uint64_t revision_ = 0, generation_ = 0;
 };
