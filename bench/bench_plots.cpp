@@ -9,6 +9,9 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <time.h>
+#include <unistd.h>
+
+#include <cstdio>
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -22,6 +25,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/nav/imu_sample.hpp"
 #include "core/nav/units.hpp"
 #include "ui/main_window.hpp"
 #include "ui/plot/time_axis.hpp"
@@ -265,6 +269,48 @@ void BM_StreamStall(benchmark::State& state) {
   memoryCounters(state, f);
 }
 BENCHMARK(BM_StreamStall)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+double currentRssMB() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e6;
+}
+
+// A serial session also keeps its decoded samples in the window for live re-runs
+// (MainWindow::live_samples_, a std::vector<ImuSample> appended batch by batch), and a re-run hands
+// the worker a copy. With the hour of plots loaded: the same hour of samples (160 B each) appended
+// in 20 ms batches, then one re-run copy. Counters: resident set after the hour (rss_MB), peak
+// (peak_rss_MB, includes the vector's doubling copies), peak with the re-run copy alive.
+// Run last: it raises the process peak for anything after it.
+void BM_SerialSessionMemory(benchmark::State& state) {
+  Fixture& f = fixture();
+  double rss = 0, peak = 0, peak_rerun = 0, samples_mb = 0;
+  for (auto _ : state) {
+    std::vector<sd::ImuSample> kept;
+    std::vector<sd::ImuSample> batch(4);  // 207 Hz x 20 ms
+    for (std::size_t k = 0; k < kSamples; k += batch.size()) {
+      for (std::size_t j = 0; j < batch.size(); ++j) batch[j].time_s = static_cast<double>(k + j) / kRate_hz;
+      kept.insert(kept.end(), batch.begin(), batch.end());
+    }
+    samples_mb = static_cast<double>(kept.size() * sizeof(sd::ImuSample)) / 1e6;
+    rss = currentRssMB();
+    peak = peakRssMB();
+    {
+      const auto copy = std::make_shared<const std::vector<sd::ImuSample>>(kept);
+      benchmark::DoNotOptimize(copy->data());
+      peak_rerun = peakRssMB();
+    }
+  }
+  state.counters["samples_MB"] = samples_mb;
+  state.counters["rss_MB"] = rss;
+  state.counters["peak_rss_MB"] = peak;
+  state.counters["peak_rss_rerun_MB"] = peak_rerun;
+  state.counters["history_MB"] = f.historyMB();
+}
+BENCHMARK(BM_SerialSessionMemory)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -121,7 +121,12 @@ void TrackView::refresh() {
   const double m_per_px = std::max({(n1_ - n0_) * 1.1 / area.height(), (e1_ - e0_) * 1.1 / area.width(),
                                     2.0 / std::min(area.width(), area.height())});
   const double nc = 0.5 * (n0_ + n1_), ec = 0.5 * (e0_ + e1_);
-  const double step = niceStep(std::min(area.width(), area.height()) * m_per_px);
+  double step = niceStep(std::min(area.width(), area.height()) * m_per_px);
+  // A label ("-1500" at 8 pt) needs ~45 px: on a narrow view Qt Charts would elide them ("-1...").
+  while (step / m_per_px < 45.0) {
+    const double p = std::pow(10.0, std::floor(std::log10(step) + 1e-9)), m = step / p;
+    step = (m < 1.5 ? 2.0 : m < 3.5 ? 5.0 : 10.0) * p;
+  }
   // Step before range when it grows, after when it shrinks: never a transient flood of tick labels.
   const bool grow = step > x_->tickInterval();
   for (QValueAxis* a : {x_, y_}) {
