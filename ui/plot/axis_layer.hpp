@@ -121,7 +121,8 @@ class AxisLayer : public QGraphicsItem {
   const std::vector<Tick>& yTicks() const { return y_; }
   const std::vector<Tick>& xTicks() const { return x_; }
 
-  QRectF boundingRect() const override { return area_.adjusted(-left_, 0, 40, bottom_); }
+  // Labels overhang the area by half a label at the top and right ends.
+  QRectF boundingRect() const override { return area_.adjusted(-left_, -10, 40, bottom_); }
   void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
     p->save();
     p->setRenderHint(QPainter::Antialiasing, false);

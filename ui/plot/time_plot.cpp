@@ -32,6 +32,54 @@ void styleAxis(QAbstractAxis* a, const QString& title) {
 }
 }  // namespace
 
+// The chart's background, instead of Qt Charts' (a rectangle drawn with pen and brush goes through
+// the span rasteriser, which in Qt 6.4 hands any fill of 96 rows or more to the global thread pool
+// and waits for it: on two shared cores the hand-off (futex waits) cost more than the fill, ~7 % of
+// a frame in perf). A solid brush takes QPainter's direct rectangle fill; a gradient (dark theme) is
+// filled in bands of 64 rows, each under that threshold. Same pixels.
+class BackgroundItem : public QGraphicsItem {
+ public:
+  explicit BackgroundItem(QGraphicsItem* parent) : QGraphicsItem(parent) { setAcceptedMouseButtons(Qt::NoButton); }
+  void setBrush(const QBrush& brush) {
+    brush_ = brush;
+    update();
+  }
+  void setRect(const QRect& rect) {
+    if (rect == rect_) return;
+    prepareGeometryChange();
+    rect_ = rect;
+  }
+  QRectF boundingRect() const override { return QRectF(rect_); }
+  void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
+    if (brush_.style() == Qt::SolidPattern) {
+      p->fillRect(rect_, brush_.color());
+      return;
+    }
+    // Bands must share one gradient: a gradient relative to the filled rectangle (Qt Charts' themes)
+    // is made absolute over the whole background first.
+    QBrush brush = brush_;
+    if (const QGradient* g = brush_.gradient(); g && g->type() == QGradient::LinearGradient &&
+                                                 g->coordinateMode() == QGradient::ObjectBoundingMode) {
+      const auto* lin = static_cast<const QLinearGradient*>(g);
+      const QRectF r(rect_);
+      auto at = [&](QPointF u) { return QPointF(r.left() + u.x() * r.width(), r.top() + u.y() * r.height()); };
+      QLinearGradient abs(at(lin->start()), at(lin->finalStop()));
+      abs.setStops(lin->stops());
+      abs.setSpread(lin->spread());
+      brush = QBrush(abs);
+    } else if (brush_.gradient()) {
+      p->fillRect(rect_, brush_);  // any other gradient: one fill
+      return;
+    }
+    for (int y = rect_.top(); y <= rect_.bottom(); y += 64)
+      p->fillRect(QRect(rect_.left(), y, rect_.width(), std::min(64, rect_.bottom() + 1 - y)), brush);
+  }
+
+ private:
+  QRect rect_;
+  QBrush brush_;
+};
+
 // The readout line above the plot area: coloured squares and plain text, painted with drawText (a
 // QGraphicsTextItem re-parses and lays out HTML on every change, i.e. every frame while streaming).
 class ReadoutItem : public QGraphicsItem {
@@ -101,6 +149,8 @@ TimePlot::TimePlot(TimeAxis* axis, const QString& y_title, const QString& unit, 
   viewport()->setAutoFillBackground(false);
   viewport()->setAttribute(Qt::WA_OpaquePaintEvent);
 
+  background_ = new BackgroundItem(c);
+  background_->setZValue(-100);
   axes_ = new AxisLayer(c);
   axes_->setZValue(40);  // below the traces
   axes_->setMargins(kLeft, kBottom);
@@ -137,6 +187,8 @@ void TimePlot::addSeries(const SeriesSpec& spec) {
 void TimePlot::setDark(bool dark) {
   dark_ = dark;
   chart()->setTheme(dark ? QChart::ChartThemeDark : QChart::ChartThemeLight);
+  background_->setBrush(chart()->backgroundBrush());
+  chart()->setBackgroundVisible(false);
   chart()->legend()->hide();
   chart()->setBackgroundRoundness(0);
   const QColor fg = dark ? QColor(220, 220, 220) : QColor(30, 30, 30);
@@ -163,6 +215,7 @@ void TimePlot::applyPens() {
 
 void TimePlot::resizeEvent(QResizeEvent* e) {
   QChartView::resizeEvent(e);
+  background_->setRect(QRect(0, 0, width(), height()));
   chart()->setPlotArea(QRectF(kLeft, kTop, std::max(10.0, width() - kLeft - kRight),
                               std::max(10.0, height() - kTop - kBottom)));
   refresh();

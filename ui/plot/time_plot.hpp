@@ -33,6 +33,7 @@ namespace sd::ui {
 
 class AnnotationModel;
 class AxisLayer;
+class BackgroundItem;
 class ReadoutItem;
 class RectLayer;
 class TraceLayer;
@@ -115,6 +116,7 @@ class TimePlot : public QChartView {
   TraceLayer* traces_;
   Key drawn_;
   bool have_drawn_ = false;
+  BackgroundItem* background_;
   AxisLayer* axes_;          // both axes and the grid, drawn by us (axis_layer.hpp)
   QValueAxis* theme_axis_;   // hidden: the chart theme's fonts and pens for axes_
   double y_lo_ = 0.0, y_hi_ = 1.0, y_step_ = 0.25;  // the value range shown and its tick step
