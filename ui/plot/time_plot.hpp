@@ -1,6 +1,6 @@
 #pragma once
-// A time-series plot that draws from in-memory histories: Qt Charts draws the background; the axes
-// and grid are one QGraphicsItem (AxisLayer), the traces another (TraceLayer) of pixel polylines.
+// A time-series plot that draws from in-memory histories: the QChart only hosts our own items: the
+// background, the axes and grid (AxisLayer), the traces (TraceLayer, pixel polylines), shading.
 // Each refresh() reduces every series to first/min/max/last per lattice column (reduce.hpp,
 // O(pixels x levels) with the history's min/max pyramid; columns of earlier frames come from a
 // per-series ColumnCache) and maps it to pixels once. A QLineSeries would instead rebuild a
