@@ -121,12 +121,11 @@ Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
     p.stationary = p.detection.stationary;
     if (second_opinion_) {
       // Fed with the fixed calibration only, like the rest its thresholds came from.
-      const bool still = second_opinion_->update(calibrated(raw, false)).stationary;
+      const bool near_still = p.detection.statistic < options_.second_opinion_max_ratio * p.detection.threshold;
+      const bool still = second_opinion_->update(calibrated(raw, false)).stationary && near_still;
       if (still && !second_still_) second_still_since_s_ = s.time_s;
       second_still_ = still;
-      const bool near_still = p.detection.statistic < options_.second_opinion_max_ratio * p.detection.threshold;
-      p.stationary =
-          p.stationary || (still && near_still && s.time_s - second_still_since_s_ >= options_.second_opinion_hold_s);
+      p.stationary = p.stationary || (still && s.time_s - second_still_since_s_ >= options_.second_opinion_hold_s);
     }
   } else {
     p.detection = detector_->update(calibrated(raw, true));

@@ -48,11 +48,12 @@ struct PipelineOptions {
   // The residual detector judges rest against the current attitude: once the tilt has gone wrong
   // (a long leg on a noisy gyro) a real stop looks like motion, gets no ZUPT, and the tilt never
   // recovers. A GLRT (Skog et al. 2010) needs no attitude, so with this on, a stop either detector
-  // sees counts, with two guards because a GLRT is blind to smooth pushes (a ZUPT in one teaches a
-  // false tilt): its verdict must have held `second_opinion_hold_s` (longer than the slow creep at
-  // the ends of a push), and the residual statistic must be within `second_opinion_max_ratio` of
-  // its threshold (a stop judged against a wrong tilt sits at 1-2x the threshold, a rolling cart at
-  // 10-1000x). The filter's ZUPT innovation gate still rejects a "stop" at speed.
+  // sees counts, guarded because a GLRT is blind to smooth pushes (a ZUPT in one teaches a false tilt):
+  // the residual statistic must also be within `second_opinion_max_ratio` of its threshold (a stop
+  // judged against a wrong tilt sits at 1-2x, a rolling cart at 10-1000x), and both must have held
+  // for `second_opinion_hold_s`, longer than the slow creep at the ends of a push (without the joint
+  // hold, a cart pushed without wheel vibration drifted 2 m vertically in 5 minutes). The filter's
+  // ZUPT innovation gate still rejects a "stop" at speed.
   bool statistical_second_opinion = true;
   double second_opinion_hold_s = 1.0;
   double second_opinion_max_ratio = 3.0;

@@ -122,6 +122,22 @@ TEST(ZuptProof, RectangleLoopSmoothed) {
   EXPECT_LT(test::median(s.mean_sigma_m), test::median(forward.mean_sigma_m));
 }
 
+TEST(ZuptProof, SmoothPushWithoutVibrationGetsNoZuptMidLeg) {
+  // Without wheel vibration a GLRT calls a smooth push "still" for seconds; the pipeline's second
+  // opinion must not turn that into ZUPTs at the creeping ends of each leg. When it did, the vertical
+  // channel drifted 2 m in these 5 laps (0.25 m with the second opinion off); ZUPT at every corner
+  // bounds it to decimetres.
+  test::ZuptConfig c;
+  c.scenario = "rectangle";
+  c.aiding = AidingMode::ZuptNhc;
+  c.vibration = false;
+  const test::ZuptRun r = test::runZupt(c);
+  std::printf("rectangle zupt+nhc, no vibration: max vertical error %.3f m, final horizontal %.2f %%\n",
+              r.max_vertical_m, 100 * r.final_horizontal_m / r.path_length_m);
+  EXPECT_LT(r.max_vertical_m, 0.5);
+  EXPECT_LT(r.final_horizontal_m / r.path_length_m, 0.04);
+}
+
 TEST(ZuptProof, StationaryHourStaysWithinHalfAMetre) {
   test::ZuptConfig c;
   c.scenario = "static";

@@ -23,6 +23,7 @@ namespace sd::test {
 struct ZuptRun {
   double final_horizontal_m = 0.0;  // |solution - truth| horizontally at the end
   double max_horizontal_m = 0.0;
+  double max_vertical_m = 0.0;
   double mean_horizontal_m = 0.0;   // mean over the run
   double mean_sigma_horizontal_m = 0.0;  // mean over the run of the horizontal 1-sigma
   double path_length_m = 0.0;       // travelled distance (truth)
@@ -55,6 +56,7 @@ struct ZuptConfig {
   bool monte_carlo = false;
   double covariance_interval_s = AidingOptions{}.covariance_interval_s;
   double zupt_sigma = AidingOptions{}.zupt_sigma_m_s;
+  bool second_opinion = PipelineOptions{}.statistical_second_opinion;
 };
 
 // The Monte-Carlo draws of one seed (ZuptConfig::monte_carlo).
@@ -106,6 +108,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   po.aiding_options.zupt_sigma_m_s = c.zupt_sigma;
   po.record_for_smoothing = c.smooth;
   po.detector.kind = c.detector;
+  po.statistical_second_opinion = c.second_opinion;
   Pipeline pipeline(po);
 
   std::vector<PipelineOutput> outputs;
@@ -134,12 +137,12 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
       const auto& t = truths[k];
       const Eigen::Vector3d d = nedFromGeodetic(o.nav.position(), t.nav.position());
       const EulerAngles e = eulerFromDcm(o.nav.C_n_b), et = eulerFromDcm(t.nav.C_n_b);
-      std::fprintf(f, "%.3f %.2f %d %d %d %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.4f %.4f %.4f %.4f %.4f %.4f\n", t.nav.time_s,
+      std::fprintf(f, "%.3f %.2f %d %d %d %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.4f %.4f %.4f %.4f %.4f %.4f %.4f\n", t.nav.time_s,
                    o.detection.statistic, o.stationary, o.zupt, t.stationary, d.x(), d.y(), t.nav.vel_n_m_s.x(),
                    t.nav.vel_n_m_s.y(), o.nav.vel_n_m_s.x(), o.nav.vel_n_m_s.y(),
                    units::radToDeg(wrapPi(e.roll_rad - et.roll_rad)), units::radToDeg(wrapPi(e.pitch_rad - et.pitch_rad)),
                    units::radToDeg(wrapPi(e.yaw_rad - et.yaw_rad)), units::radToDeg(o.gyro_bias_rad_s.y() - t.gyro_bias_rad_s.y()),
-                   o.accel_bias_m_s2.x() - t.accel_bias_m_s2.x(), o.accel_bias_m_s2.y() - t.accel_bias_m_s2.y(), o.sigma_pos_ned_m.x(), o.sigma_pos_ned_m.y());
+                   o.accel_bias_m_s2.x() - t.accel_bias_m_s2.x(), o.accel_bias_m_s2.y() - t.accel_bias_m_s2.y(), o.sigma_pos_ned_m.x(), o.sigma_pos_ned_m.y(), d.z());
     }
     if (f) std::fclose(f);
   }
@@ -158,6 +161,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
     const Eigen::Vector3d d = nedFromGeodetic(outputs[k].nav.position(), truths[k].nav.position());
     const double h = std::hypot(d.x(), d.y());
     r.max_horizontal_m = std::max(r.max_horizontal_m, h);
+    r.max_vertical_m = std::max(r.max_vertical_m, std::abs(d.z()));
     r.mean_horizontal_m += h / static_cast<double>(outputs.size());
     if (k > 0) r.path_length_m += horizontal(truths[k].nav, truths[k - 1].nav);
     const Eigen::Vector3d sg = outputs[k].sigma_pos_ned_m;
