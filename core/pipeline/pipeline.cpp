@@ -59,12 +59,13 @@ void Pipeline::finishRest() {
   rest_done_ = true;
   const DetectorOptions det = options_.detector_from_rest ? optionsFromRest(rest_, options_.detector) : options_.detector;
   detector_.emplace(det);
-  // Prime the detector's window with the end of the rest so it has a verdict at once.
-  const std::size_t w = static_cast<std::size_t>(std::max(det.window, det.seed_range + 1));
-  for (std::size_t i = rest_.size() > w ? rest_.size() - w : 0; i < rest_.size(); ++i) detector_->update(rest_[i]);
-  if (useResidual() && options_.statistical_second_opinion) {
+  if (useResidual() && options_.statistical_second_opinion)
     second_opinion_.emplace(optionsFromRest(rest_, secondOpinionOptions(options_.detector)));
-    for (std::size_t i = rest_.size() > w ? rest_.size() - w : 0; i < rest_.size(); ++i) second_opinion_->update(rest_[i]);
+  // Prime the detectors' windows with the end of the rest so they have a verdict at once.
+  const std::size_t w = static_cast<std::size_t>(std::max(det.window, det.seed_range + 1));
+  for (std::size_t i = rest_.size() > w ? rest_.size() - w : 0; i < rest_.size(); ++i) {
+    detector_->update(rest_[i]);
+    if (second_opinion_) second_opinion_->update(rest_[i]);
   }
   if (!options_.noise && rest_.size() >= 2) {
     const Eigen::Matrix<double, 6, 1> var = rest_m2_ / static_cast<double>(rest_.size() - 1);
