@@ -31,6 +31,7 @@
 #include "ui/plot/time_axis.hpp"
 #include "ui/plot/time_plot.hpp"
 #include "ui/plot/track_view.hpp"
+#include "ui/sample_log.hpp"
 #include "ui/session_model.hpp"
 
 namespace {
@@ -44,6 +45,7 @@ struct Fixture {
   std::unique_ptr<sd::ui::MainWindow> win;
   sd::ui::RunInfo info;
   std::size_t next = 0;  // next sample index to stream
+  quint64 job = 1;       // the model's run that stream() appends to
   unsigned state = 1u;
   QImage image;          // the paint target, reused (as a backing store is)
 
@@ -76,7 +78,7 @@ struct Fixture {
                          Eigen::Vector3d(noise(), noise(), -9.8 + noise())});
     }
     next += n;
-    win->session()->append(1, b);
+    win->session()->append(job, b);
   }
   // Paints every plot widget into the image at its place in the window (what the backing store gets).
   void paintPlots() {
@@ -279,28 +281,34 @@ double currentRssMB() {
   return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e6;
 }
 
-// A serial session also keeps its decoded samples in the window for live re-runs
-// (MainWindow::live_samples_, a std::vector<ImuSample> appended batch by batch), and a re-run hands
-// the worker a copy. With the hour of plots loaded: the same hour of samples (160 B each) appended
-// in 20 ms batches, then one re-run copy. Counters: resident set after the hour (rss_MB), peak
-// (peak_rss_MB, includes the vector's doubling copies), peak with the re-run copy alive.
-// Run last: it raises the process peak for anything after it.
+// A serial session also keeps its decoded samples in the window, for live re-runs, the Calibrate dock
+// and export (MainWindow::live_samples_, a SampleLog appended batch by batch; 160 B a sample), and a
+// re-run shares them with the worker (SampleLog::snapshot, no copy) while the model rebuilds its
+// history from the re-run's output. With the hour of plots loaded: the same hour of samples appended
+// in 20 ms batches, then a re-run: the snapshot, the model's run restarted and the hour streamed
+// into it again in the worker's batch size (40 ms of an hour's re-run at ~1 us a sample, ~30k).
+// Counters: resident set after the hour (rss_MB), peak so far (peak_rss_MB), peak after the re-run
+// (peak_rss_rerun_MB), the samples' own bytes. Run last: it raises the process peak.
 void BM_SerialSessionMemory(benchmark::State& state) {
   Fixture& f = fixture();
   double rss = 0, peak = 0, peak_rerun = 0, samples_mb = 0;
   for (auto _ : state) {
-    std::vector<sd::ImuSample> kept;
+    const auto log = sd::ui::SampleLog::create();
     std::vector<sd::ImuSample> batch(4);  // 207 Hz x 20 ms
     for (std::size_t k = 0; k < kSamples; k += batch.size()) {
       for (std::size_t j = 0; j < batch.size(); ++j) batch[j].time_s = static_cast<double>(k + j) / kRate_hz;
-      kept.insert(kept.end(), batch.begin(), batch.end());
+      log->append(batch);
     }
-    samples_mb = static_cast<double>(kept.size() * sizeof(sd::ImuSample)) / 1e6;
+    samples_mb = static_cast<double>(log->size() * sizeof(sd::ImuSample)) / 1e6;
     rss = currentRssMB();
     peak = peakRssMB();
     {
-      const auto copy = std::make_shared<const std::vector<sd::ImuSample>>(kept);
-      benchmark::DoNotOptimize(copy->data());
+      const sd::ui::SharedSamples rerun = log->snapshot();
+      benchmark::DoNotOptimize(rerun.data());
+      f.job += 1;
+      f.win->session()->beginRun(f.job, f.info);
+      f.next = 0;
+      while (f.next < kSamples) f.stream(std::min<std::size_t>(30000, kSamples - f.next));
       peak_rerun = peakRssMB();
     }
   }

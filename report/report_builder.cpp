@@ -153,7 +153,7 @@ ReportData buildReportData(const ReportInputs& in, ReportCollector& collector) {
   return d;
 }
 
-ReportData reportFromSamples(const std::vector<ImuSample>& samples, const PipelineOptions& options, bool smooth,
+ReportData reportFromSamples(std::span<const ImuSample> samples, const PipelineOptions& options, bool smooth,
                              const std::vector<ExportAnnotation>& annotations, const std::string& source,
                              double from_s, double to_s) {
   PipelineOptions o = options;

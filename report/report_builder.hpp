@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ ReportData buildReportData(const ReportInputs& in, ReportCollector& collector);
 // For the window (File > Export > PDF): runs `samples` through a Pipeline with `options` (RTS-smoothed
 // when `smooth` and aided) and builds the report of the rows with time_s in [from_s, to_s]. `source`
 // names the file or port. The still start for the error budget is the first options.rest_capture_s.
-ReportData reportFromSamples(const std::vector<ImuSample>& samples, const PipelineOptions& options, bool smooth,
+ReportData reportFromSamples(std::span<const ImuSample> samples, const PipelineOptions& options, bool smooth,
                              const std::vector<ExportAnnotation>& annotations, const std::string& source,
                              double from_s = -std::numeric_limits<double>::infinity(),
                              double to_s = std::numeric_limits<double>::infinity());

@@ -9,12 +9,14 @@ add_library(strapdown_ui STATIC
   main_window_actions.cpp main_window_calibrate.cpp main_window_live.cpp main_window_plots.cpp
   reprocess_worker.cpp reprocess_worker.hpp
   run_export.cpp run_export.hpp
+  sample_log.cpp sample_log.hpp
   screenshot.cpp screenshot.hpp
   session_model.cpp session_model.hpp
   settings_panel.cpp settings_panel.hpp
   shortcuts.hpp
   source_panel.cpp source_panel.hpp
   sim_recording.cpp sim_recording.hpp
+  stable_array.hpp
   theme.cpp theme.hpp
   plot/history.cpp plot/history.hpp
   plot/reduce.cpp plot/reduce.hpp

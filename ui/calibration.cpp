@@ -208,7 +208,7 @@ std::optional<CaptureFile> loadCapture(const QString& path, QString& error) {
   return f;
 }
 
-std::pair<std::size_t, std::size_t> indexRange(const std::vector<ImuSample>& samples, double t0_s, double t1_s) {
+std::pair<std::size_t, std::size_t> indexRange(std::span<const ImuSample> samples, double t0_s, double t1_s) {
   auto lo = std::lower_bound(samples.begin(), samples.end(), t0_s,
                              [](const ImuSample& s, double t) { return s.time_s < t; });
   auto hi = std::upper_bound(samples.begin(), samples.end(), t1_s,

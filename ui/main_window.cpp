@@ -86,7 +86,7 @@ MainWindow::MainWindow(bool persist, QWidget* parent)
   connect(annotations_, &QAbstractItemModel::modelReset, this, [this] { dirty_ = true; });
 
   connect(reprocessor_, &Reprocessor::loaded, this, &MainWindow::onLoaded);
-  connect(reprocessor_, &Reprocessor::samplesLoaded, this, [this](SamplesPtr samples) { file_samples_ = std::move(samples); });
+  connect(reprocessor_, &Reprocessor::samplesLoaded, this, [this](SharedSamples samples) { file_samples_ = std::move(samples); });
   connect(reprocessor_, &Reprocessor::finished, this, [this](quint64 job) {
     if (job == file_job_) {
       file_start_s_ = session_->startTime();
@@ -162,7 +162,7 @@ void MainWindow::openFile(const QString& path) {
   stopLive();
   follow_job_ = 0;
   if (path != path_) {
-    file_samples_.reset();
+    file_samples_ = {};
     file_start_s_ = file_end_s_ = 0.0;
     source_panel_->setReplayAvailable(true);
     annotations_->clear();
@@ -267,10 +267,8 @@ void MainWindow::setFrozen(bool frozen) {
   if (!frozen) refreshPlots();  // catch up at once
 }
 
-const std::vector<ImuSample>& MainWindow::sessionSamples() const {
-  static const std::vector<ImuSample> none;
-  if (live_samples_shown_) return live_samples_;
-  return file_samples_ ? *file_samples_ : none;
+SharedSamples MainWindow::sessionSamples() const {
+  return live_samples_shown_ ? live_samples_->snapshot() : file_samples_;
 }
 
 void MainWindow::reportError(const QString& message) {

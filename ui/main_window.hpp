@@ -24,6 +24,7 @@
 #include "core/live/live_types.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "ui/run_export.hpp"
+#include "ui/sample_log.hpp"
 
 class QAction;
 class QLabel;
@@ -120,8 +121,9 @@ class MainWindow : public QMainWindow {
   bool frozen() const { return frozen_; }
   bool replayFinished() const { return source_mode_ == Source::Replay && replay_finished_; }
 
-  // The session's input samples: the loaded recording, or what a serial session received so far.
-  const std::vector<ImuSample>& sessionSamples() const;
+  // The session's input samples: the loaded recording, or what a serial session received so far
+  // (a view that stays valid while the session goes on; no copy).
+  SharedSamples sessionSamples() const;
 
   // Calibrate dock (main_window_calibrate.cpp).
   CalibratePanel* calibratePanel() const { return calibrate_; }
@@ -218,9 +220,10 @@ class MainWindow : public QMainWindow {
   double file_start_s_ = 0.0, file_end_s_ = 0.0;
   live::LiveHealth last_health_;
 
-  // Samples: the loaded file (shared with the worker) and a serial session's so far.
-  std::shared_ptr<const std::vector<ImuSample>> file_samples_;
-  std::vector<ImuSample> live_samples_;
+  // Samples: the loaded file (shared with the worker) and a serial session's so far (a new log per
+  // session: a re-run or export still reading the old one keeps it alive).
+  SharedSamples file_samples_;
+  std::shared_ptr<SampleLog> live_samples_ = SampleLog::create();
   bool live_samples_shown_ = false;  // the model shows a serial session (live or its re-run)
   quint64 follow_job_ = 0;  // the Reprocessor job re-running a serial session (0: none)
   quint64 file_job_ = 0;    // the Reprocessor job of the last file run

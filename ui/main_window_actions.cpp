@@ -176,10 +176,7 @@ RunExportRequest MainWindow::exportRequest(bool visible_only, const QString& csv
   }
   if (last_options_) r.options = *last_options_;
   else if (const auto o = panel_->options()) r.options = *o;
-  const std::vector<ImuSample>& samples = sessionSamples();
-  // Sharing the recording costs nothing; a serial session's samples are copied (it goes on growing).
-  if (file_samples_ && &samples == file_samples_.get()) r.samples = file_samples_;
-  else r.samples = std::make_shared<const std::vector<ImuSample>>(samples);
+  r.samples = sessionSamples();
   r.annotations = annotations_->items();
   r.source = live_samples_shown_ ? live_source_ : path_;
   return r;

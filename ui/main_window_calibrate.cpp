@@ -81,13 +81,13 @@ void MainWindow::startCapture() {
     calibrate_->begin(s);  // onLiveBatch feeds it from now on
     return;
   }
-  const std::vector<ImuSample>& samples = sessionSamples();
+  const SharedSamples samples = sessionSamples();
   if (samples.empty()) {
     reportError(QStringLiteral("calibrate: no recording loaded (File > Open) and no live samples"));
     return;
   }
   std::size_t begin = 0, end = samples.size();
-  if (mode == CalibratePanel::Mode::Range) std::tie(begin, end) = indexRange(samples, calibrate_->rangeFrom_s(), calibrate_->rangeTo_s());
+  if (mode == CalibratePanel::Mode::Range) std::tie(begin, end) = indexRange(samples.span(), calibrate_->rangeFrom_s(), calibrate_->rangeTo_s());
   calibrate_->begin(s);
   // Synchronous: the detector and the running sums cost ~0.1 us a sample, an hour's file ~0.1 s.
   calibrate_->feed(samples.data() + begin, end - begin);
@@ -143,7 +143,7 @@ bool MainWindow::loadCapture(const QString& path, QString& error) {
 
 bool MainWindow::alignFromStill(bool gyrocompass) {
   const auto options = panel_->options();
-  const std::vector<ImuSample>& samples = sessionSamples();
+  const SharedSamples samples = sessionSamples();
   if (!options || samples.empty()) {
     panel_->setAlignmentMessage(options ? QStringLiteral("no samples: open a recording or connect first")
                                         : QStringLiteral("fix the settings first"),
@@ -154,12 +154,12 @@ bool MainWindow::alignFromStill(bool gyrocompass) {
   std::size_t begin = 0, end = 0;
   QString where;
   if (const auto& c = calibrate_->capture(); c && c->result.samples > 0) {
-    std::tie(begin, end) = indexRange(samples, c->result.t0_s + 1e-9, c->result.t1_s);
+    std::tie(begin, end) = indexRange(samples.span(), c->result.t0_s + 1e-9, c->result.t1_s);
     where = QStringLiteral("capture window %1 .. %2 s").arg(c->result.t0_s, 0, 'f', 2).arg(c->result.t1_s, 0, 'f', 2);
   }
   if (end <= begin + 1) {
     const double t0 = samples.front().time_s - samples.front().dt_s;
-    std::tie(begin, end) = indexRange(samples, t0, t0 + options->rest_capture_s);
+    std::tie(begin, end) = indexRange(samples.span(), t0, t0 + options->rest_capture_s);
     where = QStringLiteral("still start %1 .. %2 s").arg(t0, 0, 'f', 2).arg(t0 + options->rest_capture_s, 0, 'f', 2);
   }
   const EulerAngles now = eulerFromDcm(options->initial.C_n_b);
@@ -168,7 +168,7 @@ bool MainWindow::alignFromStill(bool gyrocompass) {
   ao.height_m = options->initial.height_m;
   ao.user_yaw_rad = now.yaw_rad;
   ao.gyrocompass = gyrocompass;
-  const AlignmentResult r = alignWindow(samples, begin, end, ao);
+  const AlignmentResult r = alignWindow(samples.span(), begin, end, ao);
   const QString verdict = QString::fromStdString(r.verdict);
   if (!r.level_ok) {
     panel_->setAlignmentMessage(where + QStringLiteral(": ") + verdict, true);

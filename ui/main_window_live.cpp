@@ -64,7 +64,7 @@ void MainWindow::buildSourceDock() {
 void MainWindow::startLive(const live::SessionRequest& request, Source mode) {
   reprocessor_->cancel();  // one source at a time: the offline re-run's output is dropped from now on
   follow_job_ = 0;
-  live_samples_.clear();
+  live_samples_ = SampleLog::create();
   live_samples_shown_ = mode == Source::Serial;
   source_mode_ = mode;
   replay_finished_ = false;
@@ -232,7 +232,9 @@ void MainWindow::onLiveBatch(const live::LiveBatchPtr& b) {
   }
   // A serial session's samples are kept for a re-run, the Calibrate dock and export (160 B a sample).
   // (also the tail that arrives after Disconnect: the recording has it too).
-  if (live_samples_shown_ && b->job_id == live_->currentJob()) live_samples_.insert(live_samples_.end(), b->samples.begin(), b->samples.end());
+  if (live_samples_shown_ && b->job_id == live_->currentJob() && live_samples_->append(b->samples) < b->samples.size())
+    reportError(QStringLiteral("session longer than %1 samples: re-runs and exports cover the first %1; the recording "
+                               "has all of it").arg(SampleLog::kMaxSamples));
   feedCapture(b->samples.data(), b->samples.size());
   if (follow_job_) {
     // Re-running with new settings: the worker processes this batch with the new pipeline.
@@ -304,12 +306,12 @@ void MainWindow::rerunLive(const PipelineOptions& options) {
   RunRequest r;
   r.path = live_source_;
   r.options = options;
-  r.samples = std::make_shared<const std::vector<ImuSample>>(live_samples_);
+  r.samples = live_samples_->snapshot();
   r.follow = true;
   follow_job_ = reprocessor_->submit(r);
   run_state_ = QStringLiteral("live, re-run with new settings");
   statusBar()->showMessage(
-      QStringLiteral("re-running %1 samples with the new settings; recording goes on").arg(live_samples_.size()), 5000);
+      QStringLiteral("re-running %1 samples with the new settings; recording goes on").arg(r.samples.size()), 5000);
   updateStatus();
 }
 

@@ -13,7 +13,7 @@ namespace sd::ui {
 struct LoadedFile {
   QString path;
   QDateTime modified;
-  std::shared_ptr<std::vector<ImuSample>> samples = std::make_shared<std::vector<ImuSample>>();
+  SharedSamples samples;
   quint64 rejected = 0;
   double rate_hz = 0.0;
 };
@@ -33,18 +33,23 @@ std::shared_ptr<const LoadedFile> load(const QString& path, QStringList& problem
   auto f = std::make_shared<LoadedFile>();
   f->path = path;
   f->modified = QFileInfo(path).lastModified();
+  const auto log = SampleLog::create();  // grows without doubling copies (an hour is 119 MB)
   ImuSample s;
-  while (reader->next(s)) f->samples->push_back(s);
+  bool truncated = false;
+  while (!truncated && reader->next(s)) truncated = log->append({&s, 1}) == 0;
   for (const auto& p : reader->problems().kept()) problems << QString::fromStdString(p.message());
   f->rejected = reader->problems().count();
   if (f->rejected > static_cast<quint64>(problems.size()))
     problems << QStringLiteral("... %1 problems in all").arg(f->rejected);
-  if (reader->stoppedOnError() || f->samples->empty()) {
+  if (truncated)
+    problems << path + QStringLiteral(": longer than %1 samples; the rest is not loaded").arg(SampleLog::kMaxSamples);
+  f->samples = log->snapshot();
+  if (reader->stoppedOnError() || f->samples.empty()) {
     error = problems.isEmpty() ? path + QStringLiteral(": no samples") : problems.front();
     return nullptr;
   }
-  const double span = f->samples->back().time_s - f->samples->front().time_s;
-  if (span > 0.0) f->rate_hz = static_cast<double>(f->samples->size() - 1) / span;
+  const double span = f->samples.back().time_s - f->samples.front().time_s;
+  if (span > 0.0) f->rate_hz = static_cast<double>(f->samples.size() - 1) / span;
   return f;
 }
 }  // namespace
@@ -55,8 +60,8 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
   follow_.reset();
   if (superseded(job)) return;
   QStringList problems;
-  SamplesPtr shared = request.samples;
-  if (!shared) {
+  SharedSamples samples = request.samples;
+  if (!samples) {
     if (!file_ || file_->path != request.path || file_->modified != QFileInfo(request.path).lastModified()) {
       QString error;
       file_ = load(request.path, problems, error);
@@ -65,12 +70,11 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
         return;
       }
     }
-    shared = file_->samples;
-  } else if (shared->empty() && !request.follow) {
+    samples = file_->samples;
+  } else if (samples.empty() && !request.follow) {
     Q_EMIT failed(job, request.path + QStringLiteral(": no samples yet"));
     return;
   }
-  const std::vector<ImuSample>& samples = *shared;
   PipelineOptions options = request.options;
   if (!samples.empty()) options.initial.time_s = samples.front().time_s - samples.front().dt_s;
   RunInfo info;
@@ -81,7 +85,7 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
   info.samples = samples.size();
   info.rejected = request.samples ? 0 : file_->rejected;
   Q_EMIT started(job, info, problems);
-  if (!request.samples) Q_EMIT samplesLoaded(job, shared);
+  if (!request.samples) Q_EMIT samplesLoaded(job, samples);
 
   auto owned = std::make_unique<Pipeline>(options);
   Pipeline& pipeline = *owned;
@@ -140,7 +144,7 @@ void ReprocessWorker::endFollow(quint64 job) {
 Reprocessor::Reprocessor(SessionModel* model, QObject* parent) : QObject(parent), model_(model) {
   qRegisterMetaType<sd::ui::RunInfo>();
   qRegisterMetaType<std::shared_ptr<const sd::ui::SessionBatch>>();
-  qRegisterMetaType<sd::ui::SamplesPtr>();
+  qRegisterMetaType<sd::ui::SharedSamples>();
   worker_ = new ReprocessWorker(latest_);
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -150,7 +154,7 @@ Reprocessor::Reprocessor(SessionModel* model, QObject* parent) : QObject(parent)
     model_->beginRun(job, info);
     Q_EMIT loaded(info, problems);
   });
-  connect(worker_, &ReprocessWorker::samplesLoaded, this, [this](quint64 job, SamplesPtr samples) {
+  connect(worker_, &ReprocessWorker::samplesLoaded, this, [this](quint64 job, SharedSamples samples) {
     if (job == latest()) Q_EMIT samplesLoaded(std::move(samples));
   });
   connect(worker_, &ReprocessWorker::batch, this, [this](quint64 job, std::shared_ptr<const SessionBatch> b) {

@@ -20,6 +20,7 @@
 
 #include "core/live/live_types.hpp"
 #include "core/pipeline/pipeline.hpp"
+#include "ui/sample_log.hpp"
 #include "ui/session_model.hpp"
 
 namespace sd::ui {
@@ -28,12 +29,11 @@ struct RunRequest {
   QString path;
   PipelineOptions options;
   double limit_s = std::numeric_limits<double>::infinity();  // seconds of data from the start
-  // Instead of path: these samples (a live session's so far); path then only names the source.
-  std::shared_ptr<const std::vector<ImuSample>> samples;
+  // Instead of path: these samples (a live session's so far, shared with its SampleLog, not copied);
+  // path then only names the source.
+  SharedSamples samples;
   bool follow = false;  // keep the pipeline for feed() after the samples
 };
-
-using SamplesPtr = std::shared_ptr<const std::vector<ImuSample>>;
 
 struct LoadedFile;
 
@@ -51,7 +51,7 @@ class ReprocessWorker : public QObject {
   // problems: the reader's messages, only the first time a file is read (so they are shown once).
   void started(quint64 job, sd::ui::RunInfo info, QStringList problems);
   // The decoded samples of the file (shared, immutable), with started() of a file run.
-  void samplesLoaded(quint64 job, sd::ui::SamplesPtr samples);
+  void samplesLoaded(quint64 job, sd::ui::SharedSamples samples);
   void batch(quint64 job, std::shared_ptr<const sd::ui::SessionBatch> batch);
   void finished(quint64 job);
   void failed(quint64 job, QString error);
@@ -86,7 +86,7 @@ class Reprocessor : public QObject {
 
  Q_SIGNALS:
   void loaded(sd::ui::RunInfo info, QStringList problems);
-  void samplesLoaded(sd::ui::SamplesPtr samples);
+  void samplesLoaded(sd::ui::SharedSamples samples);
   void finished(quint64 job);
   void failed(quint64 job, QString error);
 
@@ -102,4 +102,4 @@ class Reprocessor : public QObject {
 
 Q_DECLARE_METATYPE(sd::ui::RunInfo)
 Q_DECLARE_METATYPE(std::shared_ptr<const sd::ui::SessionBatch>)
-Q_DECLARE_METATYPE(sd::ui::SamplesPtr)
+Q_DECLARE_METATYPE(sd::ui::SharedSamples)

@@ -70,11 +70,11 @@ QJsonObject metadata(const RunExportRequest& r, const RunExportResult& res) {
 
 RunExportResult exportRun(const RunExportRequest& r) {
   RunExportResult res;
-  if (!r.samples || r.samples->empty()) {
+  if (r.samples.empty()) {
     res.error = QStringLiteral("nothing to export: no samples in this session");
     return res;
   }
-  const std::vector<ImuSample>& samples = *r.samples;
+  const std::span<const ImuSample> samples = r.samples.span();
   std::vector<double> times;
   times.reserve(samples.size());
   for (const ImuSample& s : samples)
@@ -167,7 +167,7 @@ RunExportResult exportRun(const RunExportRequest& r) {
 
 bool exportPdf(const PdfExportRequest& p, QString& error) {
   const RunExportRequest& r = p.run;
-  if (!r.samples) {
+  if (r.samples.empty()) {
     error = QStringLiteral("no samples to report");
     return false;
   }
@@ -175,7 +175,7 @@ bool exportPdf(const PdfExportRequest& p, QString& error) {
   annotations.reserve(r.annotations.size());
   for (const Annotation& a : r.annotations) annotations.push_back({a.start_s, a.end_s, a.label.toStdString()});
   const bool smooth = r.options.record_for_smoothing && r.options.aiding != AidingMode::None;
-  const report::ReportData data = report::reportFromSamples(*r.samples, r.options, smooth, annotations,
+  const report::ReportData data = report::reportFromSamples(r.samples.span(), r.options, smooth, annotations,
                                                             r.source.toStdString(), r.from_s, r.to_s);
   return report::writePdfReport(data, p.pdf_path, &error);
 }

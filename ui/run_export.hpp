@@ -18,6 +18,7 @@
 #include "core/nav/imu_sample.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "ui/annotation_model.hpp"
+#include "ui/sample_log.hpp"
 
 namespace sd::ui {
 
@@ -27,7 +28,7 @@ struct RunExportRequest {
   double from_s = -std::numeric_limits<double>::infinity();
   double to_s = std::numeric_limits<double>::infinity();
   PipelineOptions options;
-  std::shared_ptr<const std::vector<ImuSample>> samples;
+  SharedSamples samples;
   std::vector<Annotation> annotations;
   QString source;  // file or port, for the header
 };

@@ -30,7 +30,7 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
 }
 }  // namespace
 
-AlignmentResult alignWindow(const std::vector<ImuSample>& samples, std::size_t begin, std::size_t end,
+AlignmentResult alignWindow(std::span<const ImuSample> samples, std::size_t begin, std::size_t end,
                             const AlignmentOptions& options) {
   AlignmentResult r;
   end = std::min(end, samples.size());

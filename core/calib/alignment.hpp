@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,7 @@ EulerAngles levelFromSpecificForce(const Eigen::Vector3d& f_b_m_s2);
 double headingFromEarthRate(const Eigen::Vector3d& w_b_rad_s, double roll_rad, double pitch_rad);
 
 // Aligns on samples [begin, end).
-AlignmentResult alignWindow(const std::vector<ImuSample>& samples, std::size_t begin, std::size_t end,
+AlignmentResult alignWindow(std::span<const ImuSample> samples, std::size_t begin, std::size_t end,
                             const AlignmentOptions& options);
 
 struct AutoWindowOptions {

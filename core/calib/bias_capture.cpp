@@ -56,7 +56,7 @@ CaptureState BiasCapture::update(const ImuSample& sample, bool stationary) {
 
 BiasCaptureResult BiasCapture::result() const { return makeResult(stats_, t0_s_, t1_s_, options_.g_m_s2); }
 
-BiasCaptureResult captureWindow(const std::vector<ImuSample>& samples, std::size_t begin, std::size_t end,
+BiasCaptureResult captureWindow(std::span<const ImuSample> samples, std::size_t begin, std::size_t end,
                                 double g_m_s2) {
   RunningStats<6> st;
   for (std::size_t k = begin; k < end && k < samples.size(); ++k) st.add(sampleRates(samples[k]));
@@ -69,7 +69,7 @@ BiasCaptureResult captureWindow(const std::vector<ImuSample>& samples, std::size
 
 namespace sd {
 
-Eigen::Matrix<double, 6, 1> batchMeanStdError(const std::vector<ImuSample>& samples, std::size_t begin,
+Eigen::Matrix<double, 6, 1> batchMeanStdError(std::span<const ImuSample> samples, std::size_t begin,
                                               std::size_t end, std::size_t blocks) {
   end = std::min(end, samples.size());
   const std::size_t n = end > begin ? end - begin : 0;

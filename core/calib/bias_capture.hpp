@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <span>
 #include <string>
 
 #include "core/calib/axis_stats.hpp"
@@ -53,7 +54,7 @@ class BiasCapture {
 };
 
 // Statistics of a whole window without a detector (every sample counted).
-BiasCaptureResult captureWindow(const std::vector<ImuSample>& samples, std::size_t begin, std::size_t end,
+BiasCaptureResult captureWindow(std::span<const ImuSample> samples, std::size_t begin, std::size_t end,
                                 double g_m_s2 = 9.80665);
 
 }  // namespace sd
@@ -65,7 +66,7 @@ namespace sd {
 // quantised noise (a quantised increment sum is exact to one count, so per-sample scatter overstates
 // the error of the mean) and includes slow drift. Needs blocks >= 2 and >= 2 samples per block;
 // otherwise returns the white-noise sigma/sqrt(n). Order: gyro xyz [rad/s], accel xyz [m/s^2].
-Eigen::Matrix<double, 6, 1> batchMeanStdError(const std::vector<ImuSample>& samples, std::size_t begin,
+Eigen::Matrix<double, 6, 1> batchMeanStdError(std::span<const ImuSample> samples, std::size_t begin,
                                               std::size_t end, std::size_t blocks = 30);
 
 }  // namespace sd

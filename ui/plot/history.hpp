@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "ui/plot/reduce.hpp"
-#include "ui/plot/stable_array.hpp"
+#include "ui/stable_array.hpp"
 
 namespace sd::ui {
 

@@ -1,6 +1,6 @@
 #pragma once
-// An append-only array of trivially copyable values whose storage never moves while it grows: the
-// columns of a History. A std::vector doubles by copying, and for a live session every column of a
+// An append-only array whose storage never moves while it grows: the columns of a History, and a
+// session's samples (SampleLog), whose first n elements another thread may read while it grows. A std::vector doubles by copying, and for a live session every column of a
 // History crosses a power of two in the same append (524,288 samples at 42 min, 1,048,576 at 84 min);
 // the copies left ~55 MB of freed heap that malloc kept (measured, docs/gui.md). Here the array
 // reserves address space for kMaxElements once (mmap, MAP_NORESERVE: no memory is committed) and
@@ -13,15 +13,16 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstring>
 #include <memory>
 #include <type_traits>
 
 namespace sd::ui {
 
+// T must be trivially destructible (clear() drops elements without destructors). ImuSample qualifies
+// but is not trivially copyable (Eigen members), so elements are copy-constructed, never memcpy'd.
 template <typename T>
 class StableArray {
-  static_assert(std::is_trivially_copyable_v<T>);
+  static_assert(std::is_trivially_destructible_v<T> && std::is_copy_constructible_v<T>);
 
  public:
   // 2^26 samples: 3.7 days at 207 Hz (256 MiB of address space for a float column).
@@ -33,7 +34,7 @@ class StableArray {
     if (this == &o) return *this;
     clear();
     reserve(o.size_);
-    if (o.size_ > 0) std::memcpy(data_, o.data_, o.size_ * sizeof(T));
+    std::uninitialized_copy_n(o.data_, o.size_, data_);
     size_ = o.size_;
     return *this;
   }
@@ -46,7 +47,13 @@ class StableArray {
 
   void push_back(const T& v) {
     if (size_ == capacity_) grow(size_ + 1);
-    data_[size_++] = v;
+    std::construct_at(data_ + size_, v);
+    ++size_;
+  }
+  void append(const T* first, std::size_t n) {
+    if (size_ + n > capacity_) grow(size_ + n);
+    std::uninitialized_copy_n(first, n, data_ + size_);
+    size_ += n;
   }
   void reserve(std::size_t n) {
     if (n > capacity_) grow(n);
@@ -88,7 +95,7 @@ class StableArray {
     // Heap: geometric growth by copying (also past kMaxElements of a mapping).
     const std::size_t cap = std::max({n, 2 * capacity_, std::size_t{1024}});
     auto* fresh = static_cast<T*>(::operator new(cap * sizeof(T)));
-    if (size_ > 0) std::memcpy(fresh, data_, size_ * sizeof(T));
+    std::uninitialized_copy_n(data_, size_, fresh);
     release();
     data_ = fresh;
     capacity_ = cap;
