@@ -208,12 +208,4 @@ std::optional<CaptureFile> loadCapture(const QString& path, QString& error) {
   return f;
 }
 
-std::pair<std::size_t, std::size_t> indexRange(std::span<const ImuSample> samples, double t0_s, double t1_s) {
-  auto lo = std::lower_bound(samples.begin(), samples.end(), t0_s,
-                             [](const ImuSample& s, double t) { return s.time_s < t; });
-  auto hi = std::upper_bound(samples.begin(), samples.end(), t1_s,
-                             [](double t, const ImuSample& s) { return t < s.time_s; });
-  return {static_cast<std::size_t>(lo - samples.begin()), static_cast<std::size_t>(std::max(lo, hi) - samples.begin())};
-}
-
 }  // namespace sd::ui

@@ -6,7 +6,6 @@
 #include <QString>
 #include <array>
 #include <optional>
-#include <span>
 #include <vector>
 
 #include "core/calib/bias_capture.hpp"
@@ -71,8 +70,5 @@ struct CaptureFile {
 bool saveCapture(const QString& path, const CaptureFile& file, QString& error);
 // Reads a JSON capture written by saveCapture.
 std::optional<CaptureFile> loadCapture(const QString& path, QString& error);
-
-// Index range [begin, end) of samples with time_s in [t0_s, t1_s] (samples sorted by time).
-std::pair<std::size_t, std::size_t> indexRange(std::span<const ImuSample> samples, double t0_s, double t1_s);
 
 }  // namespace sd::ui

@@ -154,7 +154,7 @@ bool MainWindow::alignFromStill(bool gyrocompass) {
   std::size_t begin = 0, end = 0;
   QString where;
   if (const auto& c = calibrate_->capture(); c && c->result.samples > 0) {
-    std::tie(begin, end) = indexRange(samples.span(), c->result.t0_s + 1e-9, c->result.t1_s);
+    std::tie(begin, end) = indexRange(samples.span(), c->result.t0_s, c->result.t1_s);
     where = QStringLiteral("capture window %1 .. %2 s").arg(c->result.t0_s, 0, 'f', 2).arg(c->result.t1_s, 0, 'f', 2);
   }
   if (end <= begin + 1) {

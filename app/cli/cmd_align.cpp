@@ -104,7 +104,7 @@ int runAlign(const std::vector<std::string>& argv, Io io) {
   std::size_t begin = 0, end = samples.size();
   std::string how = "whole recording";
   if (window) {
-    std::tie(begin, end) = calib_cli::indexRange(samples, window->first, window->second);
+    std::tie(begin, end) = indexRange(samples, window->first, window->second);
     how = "given";
     if (end < begin + 2) {
       io.err << "strapdown align: --window " << *args.value("window") << ": fewer than 2 samples inside ("

@@ -83,15 +83,6 @@ inline std::pair<double, double> parseWindow(const std::string& name, const std:
   return {t0, t1};
 }
 
-// Sample index range [begin, end) of the samples whose intervals lie inside [t0, t1].
-inline std::pair<std::size_t, std::size_t> indexRange(const std::vector<ImuSample>& s, double t0, double t1) {
-  std::size_t b = 0;
-  while (b < s.size() && s[b].time_s - s[b].dt_s < t0 - 1e-9) ++b;
-  std::size_t e = b;
-  while (e < s.size() && s[e].time_s <= t1 + 1e-9) ++e;
-  return {b, e};
-}
-
 // Detector options from the command line; thresholds from --rest or the quietest block (10 s).
 // Defaults: window `default_window` samples (0: the detector's own), multiplier for 0.1 % per axis
 // unless `default_multiplier` > 0.

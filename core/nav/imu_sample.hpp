@@ -11,6 +11,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
+#include <utility>
+#include <algorithm>
 
 namespace sd {
 
@@ -50,6 +53,15 @@ inline void incrementToRate(ImuSample& s) {
     s.gyro_rad_s = s.dtheta_rad / s.dt_s;
     s.accel_m_s2 = s.dvel_m_s / s.dt_s;
   }
+}
+
+// Index range [begin, end) of the samples whose intervals (time_s - dt_s, time_s] lie inside
+// [t0_s, t1_s] (1 ns slack for times written in decimal). Samples in time order.
+inline std::pair<std::size_t, std::size_t> indexRange(std::span<const ImuSample> samples, double t0_s, double t1_s) {
+  const auto lo = std::partition_point(samples.begin(), samples.end(),
+                                       [&](const ImuSample& s) { return s.time_s - s.dt_s < t0_s - 1e-9; });
+  const auto hi = std::partition_point(lo, samples.end(), [&](const ImuSample& s) { return s.time_s <= t1_s + 1e-9; });
+  return {static_cast<std::size_t>(lo - samples.begin()), static_cast<std::size_t>(hi - samples.begin())};
 }
 
 }  // namespace sd
