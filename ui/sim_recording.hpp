@@ -1,6 +1,6 @@
 #pragma once
-// A hardware-free session: a named test-cart scenario of core/sim through an IMU error preset, written
-// as an increments recording the window then processes like any other file. Returns the true start
+// A hardware-free session: a named test-cart scenario of core/sim through an IMU error preset, with the
+// cart's wheel vibration while it rolls (sim::cartVibration), written as an increments recording the window then processes like any other file. Returns the true start
 // state (the operator's "known start") so the panel can be initialised with it.
 
 #include <QString>
