@@ -21,6 +21,11 @@ struct LoadedFile {
 namespace {
 constexpr std::size_t kCheckEvery = 4096;  // samples between cancellation checks
 constexpr qint64 kEmitEvery_ms = 40;       // batch cadence (25 Hz)
+// Back-pressure: a re-run outpaces the model's appends on the GUI thread, and every queued batch holds
+// 360 B a sample (output + rates). Without a bound an hour's re-run queued ~60 MB (bench_session);
+// with at most this many batches in flight, of at most kMaxBatch samples each, it holds < 20 MB.
+constexpr int kMaxInFlight = 2;
+constexpr std::size_t kMaxBatch = 16384;
 
 std::shared_ptr<const LoadedFile> load(const QString& path, QStringList& problems, QString& error) {
   ReaderOptions ro;
@@ -102,22 +107,32 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
     b->rates.push_back({s.time_s, r.head<3>(), r.tail<3>()});
     if (i % kCheckEvery == kCheckEvery - 1) {
       if (superseded(job)) return;
-      if (since_emit.elapsed() >= kEmitEvery_ms) {
-        Q_EMIT batch(job, std::move(b));
+      if (since_emit.elapsed() >= kEmitEvery_ms || b->rates.size() >= kMaxBatch) {
+        if (!deliver(job, std::move(b), true)) return;
         b = std::make_shared<SessionBatch>();
         since_emit.restart();
       }
     }
   }
   if (request.follow) {
-    Q_EMIT batch(job, std::move(b));
+    deliver(job, std::move(b), false);
     follow_ = std::move(owned);
     follow_job_ = job;
     return;
   }
   for (const PipelineOutput& o : pipeline.finish()) b->outputs.push_back(o);
-  Q_EMIT batch(job, std::move(b));
+  deliver(job, std::move(b), false);
   Q_EMIT finished(job);
+}
+
+bool ReprocessWorker::deliver(quint64 job, std::shared_ptr<SessionBatch> b, bool wait) {
+  while (wait && in_flight_->load() >= kMaxInFlight) {
+    if (superseded(job)) return false;
+    QThread::msleep(1);
+  }
+  in_flight_->fetch_add(1);
+  Q_EMIT batch(job, std::move(b));
+  return true;
 }
 
 void ReprocessWorker::feed(quint64 job, const live::LiveBatchPtr& live) {
@@ -128,7 +143,7 @@ void ReprocessWorker::feed(quint64 job, const live::LiveBatchPtr& live) {
     const auto r = sampleRates(s);
     b->rates.push_back({s.time_s, r.head<3>(), r.tail<3>()});
   }
-  Q_EMIT batch(job, std::move(b));
+  deliver(job, std::move(b), false);  // live batches are small; the live stream must not wait
 }
 
 void ReprocessWorker::endFollow(quint64 job) {
@@ -137,7 +152,7 @@ void ReprocessWorker::endFollow(quint64 job) {
   for (const PipelineOutput& o : follow_->finish()) b->outputs.push_back(o);
   follow_.reset();
   if (superseded(job)) return;
-  Q_EMIT batch(job, std::move(b));
+  deliver(job, std::move(b), false);
   Q_EMIT finished(job);
 }
 
@@ -145,7 +160,7 @@ Reprocessor::Reprocessor(SessionModel* model, QObject* parent) : QObject(parent)
   qRegisterMetaType<sd::ui::RunInfo>();
   qRegisterMetaType<std::shared_ptr<const sd::ui::SessionBatch>>();
   qRegisterMetaType<sd::ui::SharedSamples>();
-  worker_ = new ReprocessWorker(latest_);
+  worker_ = new ReprocessWorker(latest_, in_flight_);
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
   // Queued: the slots run on the GUI thread; anything of a superseded job is dropped here.
@@ -159,6 +174,7 @@ Reprocessor::Reprocessor(SessionModel* model, QObject* parent) : QObject(parent)
   });
   connect(worker_, &ReprocessWorker::batch, this, [this](quint64 job, std::shared_ptr<const SessionBatch> b) {
     if (job == latest()) model_->append(job, *b);
+    in_flight_->fetch_sub(1);
   });
   connect(worker_, &ReprocessWorker::finished, this, [this](quint64 job) {
     if (job != latest()) return;

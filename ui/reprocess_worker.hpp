@@ -1,6 +1,7 @@
 #pragma once
 // Offline processing of a recorded file off the GUI thread: the whole session goes through core's
-// Pipeline and reaches the SessionModel as value batches (<= ~25 per second). Every request carries a
+// Pipeline and reaches the SessionModel as value batches (every 40 ms or 16k samples, at most two in
+// flight: the worker waits for the GUI thread rather than queueing an hour of output). Every request carries a
 // job id; a newer request makes the worker abandon the older one between chunks, and anything an old
 // job still emits is dropped before it reaches the model. The decoded samples of the last file are
 // kept, so a re-run after a settings change does not parse the file again.
@@ -41,7 +42,8 @@ struct LoadedFile;
 class ReprocessWorker : public QObject {
   Q_OBJECT
  public:
-  explicit ReprocessWorker(std::shared_ptr<std::atomic<quint64>> latest) : latest_(std::move(latest)) {}
+  ReprocessWorker(std::shared_ptr<std::atomic<quint64>> latest, std::shared_ptr<std::atomic<int>> in_flight)
+      : latest_(std::move(latest)), in_flight_(std::move(in_flight)) {}
   ~ReprocessWorker() override;
   void run(quint64 job, const RunRequest& request);
   void feed(quint64 job, const live::LiveBatchPtr& batch);
@@ -58,7 +60,11 @@ class ReprocessWorker : public QObject {
 
  private:
   bool superseded(quint64 job) const { return latest_->load() != job; }
+  // Emits a batch; with wait, first waits (false: superseded meanwhile) until the GUI thread has
+  // taken all but kMaxInFlight - 1 of those emitted before.
+  bool deliver(quint64 job, std::shared_ptr<SessionBatch> b, bool wait);
   std::shared_ptr<std::atomic<quint64>> latest_;
+  std::shared_ptr<std::atomic<int>> in_flight_;  // batches emitted and not yet taken by the GUI thread
   std::shared_ptr<const LoadedFile> file_;
   // Follow mode: the pipeline of job follow_job_, kept between feed() calls.
   std::unique_ptr<Pipeline> follow_;
@@ -95,6 +101,7 @@ class Reprocessor : public QObject {
   QThread thread_;
   ReprocessWorker* worker_;
   std::shared_ptr<std::atomic<quint64>> latest_ = std::make_shared<std::atomic<quint64>>(0);
+  std::shared_ptr<std::atomic<int>> in_flight_ = std::make_shared<std::atomic<int>>(0);
   bool busy_ = false;
 };
 
