@@ -163,6 +163,16 @@ void ErrorStateFilter::predict(const EpochEarth& earth) {
   record_.dt_s = dt;
   record_.C_n_b = acc_C_dt_ / dt;
   record_.f_cross = skew(acc_f_dt_ / dt);
+  // A heading error turns the true specific force: its column of [f_n x] is f_n x e_z, zero for a still
+  // IMU. Built from the estimated f_n, whose horizontal part at a stop is the tilt and bias error
+  // (~0.05 m/s^2), it made velocity "see" heading and the z-row dK at every stop, and the ZUPTs then
+  // removed the position's correlation with them (the final rest of the rectangle took P(r, dK_zz) /
+  // P(dK_zz) from 150 m to 3 m while the truth's sensitivity stayed at 160 m: a conservative position
+  // sigma that no longer knew why it was large). So at epochs the ZUPT will see, the column is
+  // linearised about the known truth (f_n vertical). The tilt columns keep f_n: at a false stop (the
+  // creeping end of a push without wheel vibration) the cart does accelerate, and dropping f_n there
+  // let the vertical channel drift 0.58 m instead of 0.24 m.
+  if (acc_all_zupt_ && options_.zupt) record_.f_cross.col(2).setZero();
   record_.scale_coupling = acc_scale_ / dt;
   record_.coriolis = skew(2.0 * earth.omega_ie_n + earth.omega_en_n);
   record_.w_in_cross = skew(earth.omega_ie_n + earth.omega_en_n);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,13 @@ struct ZuptRun {
   double max_stop_yaw_growth_deg = 0.0;  // largest growth of |heading error| across one (corrections shrink it)
   // Per output sample (after the start-of-run rest): horizontal position NEES (2 dof) and yaw NEES (1 dof).
   std::vector<double> nees_horizontal, nees_yaw;
+  // The same samples: time [s], horizontal error (N, E) [m], its covariance (nn, ee, ne) [m^2], truth yaw
+  // [rad] and truth stationary flag (for per-leg diagnostics of the consistency).
+  std::vector<double> time_s, truth_yaw_rad;
+  std::vector<Eigen::Vector2d> err_ne_m;
+  std::vector<Eigen::Vector3d> cov_ne_m2;
+  std::vector<char> truth_still;
+  ErrorCovariance final_P;  // the filter's covariance at the end of the run
 };
 
 struct ZuptConfig {
@@ -57,6 +65,9 @@ struct ZuptConfig {
   double covariance_interval_s = AidingOptions{}.covariance_interval_s;
   double zupt_sigma = AidingOptions{}.zupt_sigma_m_s;
   bool second_opinion = PipelineOptions{}.statistical_second_opinion;
+  std::optional<ImuNoise> noise_override;  // replaces the preset's or the rest's noise figures
+  std::optional<double> nhc_sigma;
+  std::optional<double> yaw_sigma_rad;
 };
 
 // The Monte-Carlo draws of one seed (ZuptConfig::monte_carlo).
@@ -91,9 +102,12 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   auto model = sim::imuPreset(c.imu);
   PipelineOptions po;
   if (c.preset_noise) po.noise = sim::noiseFromModel(*model);
+  if (c.noise_override) po.noise = c.noise_override;
+  if (c.nhc_sigma) po.aiding_options.nhc_sigma_m_s = *c.nhc_sigma;
   NavState start;
   if (c.monte_carlo) {
     po.initial_sigma = sim::initialUncertaintyFromModel(*model);
+    if (c.yaw_sigma_rad) po.initial_sigma.yaw_rad = *c.yaw_sigma_rad;
     const double scale_sigma = po.noise.value_or(ImuNoise{}).gyro_scale_misalignment;
     drawMonteCarloTruth(c.seed, scale_sigma, po.initial_sigma, *model, start);
   }
@@ -148,6 +162,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   }
   ZuptRun r;
   r.samples = outputs.size();
+  r.final_P = pipeline.filter().covariance();
   double nees_sum = 0.0;
   double moving = 0, still = 0;
   for (std::size_t k = 0; k < outputs.size(); ++k) {
@@ -176,6 +191,11 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
       if (truths[k].nav.time_s - truths.front().nav.time_s > kRestSkip_s) {
         r.nees_horizontal.push_back(nees);
         r.nees_yaw.push_back(yaw_err * yaw_err / (outputs[k].sigma_yaw_rad * outputs[k].sigma_yaw_rad));
+        r.time_s.push_back(truths[k].nav.time_s);
+        r.truth_yaw_rad.push_back(eulerFromDcm(truths[k].nav.C_n_b).yaw_rad);
+        r.err_ne_m.emplace_back(d.x(), d.y());
+        r.cov_ne_m2.emplace_back(sg.x() * sg.x(), sg.y() * sg.y(), rho * sg.x() * sg.y());
+        r.truth_still.push_back(truths[k].stationary ? 1 : 0);
       }
     }
   }
