@@ -18,18 +18,28 @@ constexpr int kSeeds = 20;
 
 struct Nees {
   test::Consistency horizontal, yaw;
+  // Final horizontal error per unit of the z gyro scale factor [m]: the truth's (least squares over the
+  // seeds of error against the drawn scale factor) and the filter's (P(r, dK_zz) / P(dK_zz), mean).
+  Eigen::Vector2d scale_truth_m = Eigen::Vector2d::Zero(), scale_filter_m = Eigen::Vector2d::Zero();
 };
 
 Nees runNees(test::ZuptConfig c) {
   c.monte_carlo = true;
   std::vector<std::vector<double>> h, y;
+  Eigen::Vector2d sum_es = Eigen::Vector2d::Zero(), gain = Eigen::Vector2d::Zero();
+  double sum_ss = 0.0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     c.seed = static_cast<std::uint64_t>(seed);
     test::ZuptRun r = test::runZupt(c);
+    const double s = r.drawn_gyro_scale_z;
+    sum_es += r.err_ne_m.back() * s;
+    sum_ss += s * s;
+    const int k = es::kGyroScale + 8;  // dK(2, 2)
+    gain += Eigen::Vector2d(r.final_P(0, k), r.final_P(1, k)) / (r.final_P(k, k) * kSeeds);
     h.push_back(std::move(r.nees_horizontal));
     y.push_back(std::move(r.nees_yaw));
   }
-  return {test::consistency(h, 2.0), test::consistency(y, 1.0)};
+  return {test::consistency(h, 2.0), test::consistency(y, 1.0), sum_es / sum_ss, gain};
 }
 
 void print(const char* name, const Nees& n) {
@@ -38,6 +48,8 @@ void print(const char* name, const Nees& n) {
       "%.0f %%; heading mean %.2f (band %.2f..%.2f), inside %.0f %%\n",
       name, kSeeds, n.horizontal.mean, n.horizontal.lower, n.horizontal.upper, 100 * n.horizontal.inside,
       100 * n.horizontal.below, 100 * n.horizontal.above, n.yaw.mean, n.yaw.lower, n.yaw.upper, 100 * n.yaw.inside);
+  std::printf("  final error per unit z scale factor: truth (%.0f, %.0f) m, filter (%.0f, %.0f) m\n", n.scale_truth_m.x(),
+              n.scale_truth_m.y(), n.scale_filter_m.x(), n.scale_filter_m.y());
 }
 }  // namespace
 
@@ -69,6 +81,22 @@ TEST(ZuptConsistency, RectangleLoopZuptOnlyWithPresetNoise) {
   EXPECT_GE(n.yaw.mean, n.yaw.lower);
   EXPECT_LE(n.yaw.mean, n.yaw.upper);
   EXPECT_GE(n.yaw.inside, 0.9);
+  // The z scale factor is never observed (heading is held), so the position error it causes must stay
+  // in the covariance as a correlation with dK_zz: five laps of 90 deg right turns leave (78, -157) m
+  // per unit scale factor by geometry (each lap adds sum_j j d_j x pi/2 over its sides). Before the
+  // heading column of [f_n x] was linearised about the still truth at stops, the ZUPTs wiped the
+  // filter's to (3, -3) m while the truth's was (47, -194) m: a position sigma too large for the error
+  // it carried (NEES inside 58 % of the time). Now (63, -81) m against the truth's (62, -189) m; the rest is lost in the turns on the spot (the estimated horizontal specific force of
+  // a still-standing, turning cart is its tilt and bias error). The truth's regression over 20 seeds has
+  // a 1-sigma of ~35 m per axis (1 m of other errors / sqrt(sum of squared draws) = 0.03), so a third of
+  // its length is a bound the fix passes with margin and the old filter failed by 20x.
+  EXPECT_GE(n.scale_filter_m.norm(), n.scale_truth_m.norm() / 3.0);
+  EXPECT_GT(n.scale_filter_m.dot(n.scale_truth_m), 0.0);
+  // Regression guard for the same fix (deterministic seeds): 85 % of the steps inside now, 58 % before.
+  // Not the 95 % of a consistent filter: the rest is conservative (the position sigma ~1.2x the error
+  // in the last laps, from the correlation lost in the turns) and no step is over-confident.
+  EXPECT_GE(n.horizontal.inside, 0.8);
+  EXPECT_LE(n.horizontal.above, 0.05);
 }
 
 TEST(ZuptConsistency, SeedPushIsNeverOverConfident) {

@@ -45,6 +45,7 @@ struct ZuptRun {
   std::vector<Eigen::Vector3d> cov_ne_m2;
   std::vector<char> truth_still;
   ErrorCovariance final_P;  // the filter's covariance at the end of the run
+  double drawn_gyro_scale_z = 0.0;  // the Monte-Carlo z scale factor of the truth (monte_carlo only)
 };
 
 struct ZuptConfig {
@@ -163,6 +164,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   ZuptRun r;
   r.samples = outputs.size();
   r.final_P = pipeline.filter().covariance();
+  r.drawn_gyro_scale_z = model->gyro.scale_factor(2);
   double nees_sum = 0.0;
   double moving = 0, still = 0;
   for (std::size_t k = 0; k < outputs.size(); ++k) {
