@@ -86,8 +86,9 @@ TEST(ZuptConsistency, RectangleLoopZuptOnlyWithPresetNoise) {
   // per unit scale factor by geometry (each lap adds sum_j j d_j x pi/2 over its sides). Before the
   // heading column of [f_n x] was linearised about the still truth at stops, the ZUPTs wiped the
   // filter's to (3, -3) m while the truth's was (47, -194) m: a position sigma too large for the error
-  // it carried (NEES inside 58 % of the time). Now (63, -81) m against the truth's (62, -189) m; the rest is lost in the turns on the spot (the estimated horizontal specific force of
-  // a still-standing, turning cart is its tilt and bias error). The truth's regression over 20 seeds has
+  // it carried (NEES inside 58 % of the time). Now (63, -81) m against the truth's (62, -189) m; the
+  // rest is lost in the turns on the spot (the estimated horizontal specific force of a still-standing,
+  // turning cart is its tilt and bias error). The truth's regression over 20 seeds has
   // a 1-sigma of ~35 m per axis (1 m of other errors / sqrt(sum of squared draws) = 0.03), so a third of
   // its length is a bound the fix passes with margin and the old filter failed by 20x.
   EXPECT_GE(n.scale_filter_m.norm(), n.scale_truth_m.norm() / 3.0);
