@@ -1,6 +1,5 @@
 #include "ui/reprocess_worker.hpp"
 
-#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QDateTime>
 #include <vector>
@@ -19,13 +18,19 @@ struct LoadedFile {
 };
 
 namespace {
-constexpr std::size_t kCheckEvery = 4096;  // samples between cancellation checks
-constexpr qint64 kEmitEvery_ms = 40;       // batch cadence (25 Hz)
-// Back-pressure: a re-run outpaces the model's appends on the GUI thread, and every queued batch holds
-// 360 B a sample (output + rates). Without a bound an hour's re-run queued ~60 MB (bench_session);
-// with at most this many batches in flight, of at most kMaxBatch samples each, it holds < 20 MB.
+// Samples per batch (and between cancellation checks): ~5 ms of pipeline work, 1.5 MB of output.
+constexpr std::size_t kBatch = 4096;
+// Back-pressure: a re-run outpaces the model's appends on the GUI thread, and a batch holds 360 B a
+// sample (output + rates). Queued without a bound, 40 ms batches raised an hour's re-run peak by
+// 61 MB (bench_session); at most two in flight (and the one being filled) hold ~4.5 MB.
 constexpr int kMaxInFlight = 2;
-constexpr std::size_t kMaxBatch = 16384;
+
+std::shared_ptr<SessionBatch> newBatch() {
+  auto b = std::make_shared<SessionBatch>();
+  b->outputs.reserve(kBatch + 64);  // the look-ahead may release a few more outputs than samples
+  b->rates.reserve(kBatch);
+  return b;
+}
 
 std::shared_ptr<const LoadedFile> load(const QString& path, QStringList& problems, QString& error) {
   ReaderOptions ro;
@@ -94,10 +99,8 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
 
   auto owned = std::make_unique<Pipeline>(options);
   Pipeline& pipeline = *owned;
-  auto b = std::make_shared<SessionBatch>();
+  auto b = newBatch();
   b->outputs.push_back(pipeline.current());
-  QElapsedTimer since_emit;
-  since_emit.start();
   const double t_end = options.initial.time_s + request.limit_s;  // the limit counts from the run's start
   for (std::size_t i = 0; i < samples.size(); ++i) {
     ImuSample s = samples[i];
@@ -105,13 +108,9 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
     for (const PipelineOutput& o : pipeline.push(s)) b->outputs.push_back(o);
     const auto r = sampleRates(s);
     b->rates.push_back({s.time_s, r.head<3>(), r.tail<3>()});
-    if (i % kCheckEvery == kCheckEvery - 1) {
-      if (superseded(job)) return;
-      if (since_emit.elapsed() >= kEmitEvery_ms || b->rates.size() >= kMaxBatch) {
-        if (!deliver(job, std::move(b), true)) return;
-        b = std::make_shared<SessionBatch>();
-        since_emit.restart();
-      }
+    if (i % kBatch == kBatch - 1) {
+      if (superseded(job) || !deliver(job, std::move(b), true)) return;
+      b = newBatch();
     }
   }
   if (request.follow) {

@@ -1,7 +1,7 @@
 #pragma once
 // Offline processing of a recorded file off the GUI thread: the whole session goes through core's
-// Pipeline and reaches the SessionModel as value batches (every 40 ms or 16k samples, at most two in
-// flight: the worker waits for the GUI thread rather than queueing an hour of output). Every request carries a
+// Pipeline and reaches the SessionModel as value batches (4096 samples each, at most two in flight:
+// the worker waits for the GUI thread rather than queueing an hour of output). Every request carries a
 // job id; a newer request makes the worker abandon the older one between chunks, and anything an old
 // job still emits is dropped before it reaches the model. The decoded samples of the last file are
 // kept, so a re-run after a settings change does not parse the file again.
