@@ -54,7 +54,6 @@ class SampleLog : public std::enable_shared_from_this<SampleLog> {
   static std::shared_ptr<SampleLog> create() { return std::shared_ptr<SampleLog>(new SampleLog); }
   std::size_t append(std::span<const ImuSample> samples);
   std::size_t size() const { return samples_.size(); }
-  bool full() const { return size() >= kMaxSamples; }
   // The samples so far: shared while the storage cannot move, else copied.
   SharedSamples snapshot() const;
 
