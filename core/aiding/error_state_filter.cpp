@@ -60,7 +60,8 @@ ErrorStateFilter::ErrorStateFilter(const AidingOptions& options, const ImuNoise&
   P_ = sigma.cwiseAbs2().asDiagonal();
   resetScalePrior(P_, noise_.gyro_scale_misalignment);
   record_.P_post = P_;
-  record_.f_cross.setZero();
+  record_.vel_att.setZero();
+  record_.v_cross.setZero();
   record_.C_n_b.setIdentity();
   record_.coriolis.setZero();
   record_.w_in_cross.setZero();
@@ -88,13 +89,19 @@ void ErrorStateFilter::compensate(ImuSample& s) const {
 
 ErrorCovariance applyErrorDynamics(const FilterRecord& r, const ErrorCovariance& X) {
   ErrorCovariance y;
+  // The gyro error rate C_n_b (dbg + dK w_b): it turns the attitude, and the rotated-frame velocity
+  // error with it.
+  Eigen::Matrix<double, 3, es::kStates> gyro;
+  gyro.noalias() = r.C_n_b * X.middleRows<3>(kGyroBias);
+  gyro.noalias() += r.scale_coupling * X.middleRows<9>(kGyroScale);
   y.middleRows<3>(kPos) = X.middleRows<3>(kVel);
-  y.middleRows<3>(kVel).noalias() = r.f_cross * X.middleRows<3>(kAtt);
+  y.middleRows<3>(kPos).noalias() += r.v_cross * X.middleRows<3>(kAtt);
+  y.middleRows<3>(kVel).noalias() = r.vel_att * X.middleRows<3>(kAtt);
   y.middleRows<3>(kVel).noalias() += r.C_n_b * X.middleRows<3>(kAccelBias);
   y.middleRows<3>(kVel).noalias() -= r.coriolis * X.middleRows<3>(kVel);
+  y.middleRows<3>(kVel).noalias() += r.v_cross * gyro;
   y.middleRows<3>(kAtt).noalias() = -r.w_in_cross * X.middleRows<3>(kAtt);
-  y.middleRows<3>(kAtt).noalias() -= r.C_n_b * X.middleRows<3>(kGyroBias);
-  y.middleRows<3>(kAtt).noalias() -= r.scale_coupling * X.middleRows<9>(kGyroScale);
+  y.middleRows<3>(kAtt) -= gyro;
   y.bottomRows<es::kStates - kGyroBias>().setZero();
   return y;
 }
@@ -109,7 +116,11 @@ ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance
   // Discrete process noise: white sensor noise resolved into NED, random walks of the sensor states.
   const Eigen::Matrix3d qa = r.C_n_b * noise.accel_white_m_s2_sqrt_hz.cwiseAbs2().asDiagonal() * r.C_n_b.transpose();
   const Eigen::Matrix3d qg = r.C_n_b * noise.gyro_white_rad_s_sqrt_hz.cwiseAbs2().asDiagonal() * r.C_n_b.transpose();
-  out.block<3, 3>(kVel, kVel) += qa * dt;
+  // Gyro noise turns phi by -C_n_b n_g and so e_v = dv - [v x] phi by +[v x] C_n_b n_g.
+  const Eigen::Matrix3d vqg = r.v_cross * qg;
+  out.block<3, 3>(kVel, kVel) += (qa - vqg * r.v_cross) * dt;
+  out.block<3, 3>(kVel, kAtt) -= vqg * dt;
+  out.block<3, 3>(kAtt, kVel) -= vqg.transpose() * dt;
   out.block<3, 3>(kAtt, kAtt) += qg * dt;
   out.block<3, 3>(kGyroBias, kGyroBias).diagonal() += noise.gyro_bias_walk_rad_s_sqrt_s.cwiseAbs2() * dt;
   out.block<3, 3>(kAccelBias, kAccelBias).diagonal() += noise.accel_bias_walk_m_s2_sqrt_s.cwiseAbs2() * dt;
@@ -121,7 +132,7 @@ ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance
 void ErrorStateFilter::beginEpoch() {
   acc_dt_s_ = 0.0;
   acc_C_dt_.setZero();
-  acc_f_dt_.setZero();
+  acc_v_dt_.setZero();
   acc_scale_.setZero();
   acc_dtheta_b_.setZero();
   acc_samples_ = 0;
@@ -133,7 +144,7 @@ bool ErrorStateFilter::step(NavState& nav, const EpochEarth& earth, const ImuSam
   const double dt = s.dt_s;
   acc_dt_s_ += dt;
   acc_C_dt_ += nav.C_n_b * dt;
-  acc_f_dt_ += earth.specific_force_n_m_s2 * dt;
+  acc_v_dt_ += nav.vel_n_m_s * dt;
   // C_n_b Omega(dtheta): column 3i + j couples dK(i, j), i.e. C_n_b column i times dtheta_j.
   for (int i = 0; i < 3; ++i) acc_scale_.middleCols<3>(3 * i) += nav.C_n_b.col(i) * s.dtheta_rad.transpose();
   acc_dtheta_b_ += s.dtheta_rad;
@@ -162,20 +173,16 @@ void ErrorStateFilter::predict(const EpochEarth& earth) {
   const double dt = acc_dt_s_;
   record_.dt_s = dt;
   record_.C_n_b = acc_C_dt_ / dt;
-  record_.f_cross = skew(acc_f_dt_ / dt);
-  // A heading error turns the true specific force: its column of [f_n x] is f_n x e_z, zero for a still
-  // IMU. Built from the estimated f_n, whose horizontal part at a stop is the tilt and bias error
-  // (~0.05 m/s^2), it made velocity "see" heading and the z-row dK at every stop, and the ZUPTs then
-  // removed the position's correlation with them (the final rest of the rectangle took P(r, dK_zz) /
-  // P(dK_zz) from 150 m to 3 m while the truth's sensitivity stayed at 160 m: a conservative position
-  // sigma that no longer knew why it was large). So at epochs the ZUPT will see, the column is
-  // linearised about the known truth (f_n vertical). The tilt columns keep f_n: at a false stop (the
-  // creeping end of a push without wheel vibration) the cart does accelerate, and dropping f_n there
-  // let the vertical channel drift 0.58 m instead of 0.24 m.
-  if (acc_all_zupt_ && options_.zupt) record_.f_cross.col(2).setZero();
-  record_.scale_coupling = acc_scale_ / dt;
+  record_.v_cross = skew(acc_v_dt_ / dt);
   record_.coriolis = skew(2.0 * earth.omega_ie_n + earth.omega_en_n);
   record_.w_in_cross = skew(earth.omega_ie_n + earth.omega_en_n);
+  // d(e_v)/dt per phi, from e_v = dv - [v x] phi with dv' = [f x] phi - coriolis dv and
+  // v' = f + g - coriolis v: the specific force cancels, -[g x] is left, plus earth-rate terms of
+  // ~1e-4 v that keep the form exact to first order.
+  const Eigen::Vector3d v = acc_v_dt_ / dt;
+  record_.vel_att = -skew(Eigen::Vector3d(0.0, 0.0, earth.gravity_m_s2)) + record_.v_cross * record_.w_in_cross -
+                    record_.coriolis * record_.v_cross + skew(record_.coriolis * v);
+  record_.scale_coupling = acc_scale_ / dt;
   record_.noise = noise_;
   record_.samples = acc_samples_;
   P_ = propagateCovariance(record_, P_);
@@ -232,15 +239,15 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
     measured = true;
   }
   if (!stationary && options_.nhc) {
-    // v_b = C_b_n v_n; its lateral (y) and vertical (z) parts vanish for a wheeled cart.
+    // v_b = C_b_n v_n; its lateral (y) and vertical (z) parts vanish for a wheeled cart. The estimate's
+    // v_b_est = C_b_n_est v_est = C_b_n_true (I + [phi x]) (e_v + (I - [phi x]) v_true) = v_b_true +
+    // C_b_n e_v to first order: no attitude term in the rotated-frame velocity error.
     const Eigen::Matrix3d c_b_n = nav.C_n_b.transpose();
     const Eigen::Vector3d v_b = c_b_n * nav.vel_n_m_s;
-    const Eigen::Matrix3d h_phi = -c_b_n * skew(nav.vel_n_m_s);
     const double r = options_.nhc_sigma_m_s * options_.nhc_sigma_m_s;
     for (int i = 1; i < 3; ++i) {
       ErrorRow h = ErrorRow::Zero();
       h.segment<3>(kVel) = c_b_n.row(i);
-      h.segment<3>(kAtt) = h_phi.row(i);
       scalarUpdate(h, v_b(i), r, &headingHeld());
     }
     measured = true;
@@ -290,11 +297,12 @@ void applyCorrection(NavState& nav, const ErrorVector& dx, const EpochEarth& ear
   nav.lat_rad -= dx(0) / (earth.meridian_radius_m + nav.height_m);
   nav.lon_rad -= dx(1) / ((earth.prime_vertical_radius_m + nav.height_m) * std::cos(nav.lat_rad));
   nav.height_m += dx(2);
-  nav.vel_n_m_s -= dx.segment<3>(kVel);
-  // C_true = (I + [phi x]) C_est, to first order exp(phi) C_est.
+  // C_true = (I + [phi x]) C_est, to first order exp(phi) C_est; v_true = exp(phi) (v_est - e_v).
   const Eigen::Vector3d phi = dx.segment<3>(kAtt);
+  const Eigen::Matrix3d turn = dcmFromRotationVector(phi);
+  nav.vel_n_m_s = turn * (nav.vel_n_m_s - dx.segment<3>(kVel));
   nav.q_n_b = (quatFromRotationVector(phi) * nav.q_n_b).normalized();
-  nav.C_n_b = dcmFromRotationVector(phi) * nav.C_n_b;
+  nav.C_n_b = turn * nav.C_n_b;
 }
 
 }  // namespace sd

@@ -1,17 +1,27 @@
 #pragma once
 // Error-state (indirect) Kalman filter on top of the strapdown mechanization, 24 states:
-//   [0..2] position error NED [m], [3..5] velocity error NED [m/s], [6..8] attitude error phi [rad]
-//   (C_est = (I - [phi x]) C_true), [9..11] gyro bias error [rad/s], [12..14] accel bias error [m/s^2],
-//   [15..23] gyro scale-factor and misalignment error dK [-], row-major (the gyro reads (I + K) w + b).
+//   [0..2] position error NED [m], [3..5] velocity error NED [m/s] in the rotated frame (below),
+//   [6..8] attitude error phi [rad] (C_est = (I - [phi x]) C_true), [9..11] gyro bias error [rad/s],
+//   [12..14] accel bias error [m/s^2], [15..23] gyro scale-factor and misalignment error dK [-],
+//   row-major (the gyro reads (I + K) w + b).
 // Errors are estimate minus truth; biases and dK truth minus estimate, so a compensated gyro reads
 // w + dbg + dK w. Closed loop: every update is injected into the navigation state and the sensor
 // estimates, and the error state returns to zero.
 //
-// Error dynamics (Groves 2013, Eq. 14.63-14.65, local-navigation-frame form, curvature couplings of a
-// metre-scale cart dropped; the scale/misalignment term from Eq. 14.7):
-//   d(dr)/dt = dv
-//   d(dv)/dt = [f_n x] phi + C_n_b dba - (2 w_ie + w_en) x dv
+// The velocity error is the invariant one (Barrau & Bonnabel 2017, right-invariant on SE_2(3)):
+//   e_v = v_est - (I - [phi x]) v_true = dv - [v x] phi,
+// the estimated velocity against the true one turned by the attitude error. With it the error
+// dynamics lose the specific force (Groves 2013, Eq. 14.63-14.65, local-navigation-frame form, curvature
+// couplings of a metre-scale cart dropped; the scale/misalignment term from Eq. 14.7):
+//   d(dr)/dt  = e_v + [v x] phi
+//   d(e_v)/dt = -[g_n x] phi + C_n_b dba + [v x] C_n_b (dbg + dK w_b) - (2 w_ie + w_en) x dv
 //   d(phi)/dt = -w_in x phi - C_n_b (dbg + dK w_b)
+// In the classic form d(dv)/dt = [f_n x] phi + ..., [f_n x] evaluated at the *estimated* specific force
+// couples heading into velocity wherever the estimate's horizontal force is its tilt and bias error (a
+// cart standing still or turning on the spot): the ZUPTs then "observed" heading and the z scale
+// factor and wiped the position's correlation with them. Here heading never enters velocity (the
+// [g_n x] column of a vertical g is zero), the Jacobians depend only on the estimated velocity, and a
+// ZUPT (e_v = v_est when v_true = 0) and the non-holonomic constraint (C_b_n e_v) measure e_v alone.
 // dK matters because a cart turns one way: a 0.8 % z scale factor is 14 deg of heading after five
 // laps, an error that grows with the turned angle, not as a random walk.
 //
@@ -70,7 +80,8 @@ struct InitialUncertainty {
 // (couplings averaged over the interval), the covariance after its updates and the correction injected.
 struct FilterRecord {
   ErrorCovariance P_post;
-  Eigen::Matrix3d f_cross;     // [f_n x], mean over the interval
+  Eigen::Matrix3d vel_att;     // d(e_v)/dt per phi: -[g_n x] and the earth-rate terms
+  Eigen::Matrix3d v_cross;     // [v_n x], mean over the interval
   Eigen::Matrix3d C_n_b;       // mean over the interval
   Eigen::Matrix3d coriolis;    // [(2 w_ie + w_en) x]
   Eigen::Matrix3d w_in_cross;  // [w_in x]
@@ -139,7 +150,7 @@ class ErrorStateFilter {
   // The epoch being accumulated.
   double acc_dt_s_ = 0.0;
   Eigen::Matrix3d acc_C_dt_ = Eigen::Matrix3d::Zero();     // sum of C_n_b dt
-  Eigen::Vector3d acc_f_dt_ = Eigen::Vector3d::Zero();     // sum of f_n dt
+  Eigen::Vector3d acc_v_dt_ = Eigen::Vector3d::Zero();     // sum of v_n dt
   Eigen::Matrix<double, 3, 9> acc_scale_ = Eigen::Matrix<double, 3, 9>::Zero();  // sum of C_n_b Omega(dtheta)
   Eigen::Vector3d acc_dtheta_b_ = Eigen::Vector3d::Zero();  // compensated body rotation
   std::uint32_t acc_samples_ = 0;

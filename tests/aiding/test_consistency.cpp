@@ -65,6 +65,11 @@ TEST(ZuptConsistency, RectangleLoopWithNonHolonomicConstraint) {
   EXPECT_GE(n.yaw.mean, n.yaw.lower);
   EXPECT_LE(n.yaw.mean, n.yaw.upper);
   EXPECT_GE(n.yaw.inside, 0.9);
+  // Regression guard for the rotated-frame velocity error (deterministic seeds): 91 % of the steps
+  // inside, 5 % above; 69 % and 9 % with the classic velocity error, whose NHC updates acted on a
+  // velocity-attitude covariance built from the estimated specific force.
+  EXPECT_GE(n.horizontal.inside, 0.85);
+  EXPECT_LE(n.horizontal.above, 0.08);
 }
 
 TEST(ZuptConsistency, RectangleLoopZuptOnlyWithPresetNoise) {
@@ -83,21 +88,20 @@ TEST(ZuptConsistency, RectangleLoopZuptOnlyWithPresetNoise) {
   EXPECT_GE(n.yaw.inside, 0.9);
   // The z scale factor is never observed (heading is held), so the position error it causes must stay
   // in the covariance as a correlation with dK_zz: five laps of 90 deg right turns leave (78, -157) m
-  // per unit scale factor by geometry (each lap adds sum_j j d_j x pi/2 over its sides). Before the
-  // heading column of [f_n x] was linearised about the still truth at stops, the ZUPTs wiped the
-  // filter's to (3, -3) m while the truth's was (47, -194) m: a position sigma too large for the error
-  // it carried (NEES inside 58 % of the time). Now (63, -81) m against the truth's (62, -189) m; the
-  // rest is lost in the turns on the spot (the estimated horizontal specific force of a still-standing,
-  // turning cart is its tilt and bias error). The truth's regression over 20 seeds has
-  // a 1-sigma of ~35 m per axis (1 m of other errors / sqrt(sum of squared draws) = 0.03), so a third of
-  // its length is a bound the fix passes with margin and the old filter failed by 20x.
+  // per unit scale factor by geometry (each lap adds sum_j j d_j x pi/2 over its sides). When velocity
+  // "saw" heading through [f_n x] built from the estimated specific force (at stops and in the turns on
+  // the spot, where it is only tilt and bias error), the ZUPTs wiped the filter's to (3, -3) m while the
+  // truth's was (47, -194) m: a position sigma too large for the error it carried (NEES inside 58 % of
+  // the time). With the rotated-frame velocity error it is (86, -168) m against the truth's
+  // (104, -151) m. The truth's regression over 20 seeds has a 1-sigma of ~35 m per axis (1 m of other
+  // errors / sqrt(sum of squared draws) = 0.03), so a third of its length is a bound the filter passes
+  // with margin and the old one failed by 20x.
   EXPECT_GE(n.scale_filter_m.norm(), n.scale_truth_m.norm() / 3.0);
   EXPECT_GT(n.scale_filter_m.dot(n.scale_truth_m), 0.0);
-  // Regression guard for the same fix (deterministic seeds): 85 % of the steps inside now, 58 % before.
-  // Not the 95 % of a consistent filter: the rest is conservative (the position sigma ~1.2x the error
-  // in the last laps, from the correlation lost in the turns) and no step is over-confident.
-  EXPECT_GE(n.horizontal.inside, 0.8);
-  EXPECT_LE(n.horizontal.above, 0.05);
+  // Regression guard (deterministic seeds): 96 % of the steps inside, none above; 85 % with the classic
+  // velocity error and its heading column zeroed at stops, 58 % before that.
+  EXPECT_GE(n.horizontal.inside, 0.92);
+  EXPECT_LE(n.horizontal.above, 0.02);
 }
 
 TEST(ZuptConsistency, SeedPushIsNeverOverConfident) {

@@ -124,18 +124,23 @@ TEST(ZuptProof, RectangleLoopSmoothed) {
 
 TEST(ZuptProof, SmoothPushWithoutVibrationGetsNoZuptMidLeg) {
   // Without wheel vibration a GLRT calls a smooth push "still" for seconds; the pipeline's second
-  // opinion must not turn that into ZUPTs at the creeping ends of each leg. When it did, the vertical
-  // channel drifted 2 m in these 5 laps (0.25 m with the second opinion off); ZUPT at every corner
-  // bounds it to decimetres.
+  // opinion must not turn that into ZUPTs at the creeping ends of each leg (2-50 cm/s, too slow for the
+  // ZUPT gate to reject). Without the joint hold of both detectors it gave 4.7-7.7 % of those samples a
+  // ZUPT (seeds 1-6), with it 0-1.1 %.
   test::ZuptConfig c;
   c.scenario = "rectangle";
   c.aiding = AidingMode::ZuptNhc;
   c.vibration = false;
   const test::ZuptRun r = test::runZupt(c);
-  std::printf("rectangle zupt+nhc, no vibration: max vertical error %.3f m, final horizontal %.2f %%\n",
-              r.max_vertical_m, 100 * r.final_horizontal_m / r.path_length_m);
-  EXPECT_LT(r.max_vertical_m, 0.5);
+  std::printf("rectangle zupt+nhc, no vibration: ZUPT at %.1f %% of the creeping samples, max vertical error %.3f m, "
+              "final horizontal %.2f %%\n",
+              100 * r.creep_zupt, r.max_vertical_m, 100 * r.final_horizontal_m / r.path_length_m);
+  EXPECT_LT(r.creep_zupt, 0.025);
   EXPECT_LT(r.final_horizontal_m / r.path_length_m, 0.04);
+  // No height aid: the vertical error is the pitch error carried along each leg. The filter's pitch
+  // 1-sigma on the legs is ~0.45 deg (1.5 s stops leave the gyro bias at ~0.03 deg/s), which over the
+  // 150 m path is 1.2 m; seeds 1-6 give 0.24-1.39 m.
+  EXPECT_LT(r.max_vertical_m, 1.5);
 }
 
 TEST(ZuptProof, StationaryHourStaysWithinHalfAMetre) {

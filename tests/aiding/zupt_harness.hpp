@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,10 +35,13 @@ struct ZuptRun {
   std::size_t samples = 0;
   double false_stationary = 0.0;  // fraction of moving samples (truth) the pipeline called stationary
   double missed_stationary = 0.0; // fraction of still samples it called moving
+  // Fraction of slowly rolling samples (truth speed 2-50 cm/s: the creeping ends of a push, where the
+  // ZUPT gate cannot tell a stop from motion) that the pipeline gave a ZUPT.
+  double creep_zupt = 0.0;
   double max_stop_yaw_drift_deg = 0.0;  // largest heading-error change across one truly still stretch
   double max_stop_yaw_growth_deg = 0.0;  // largest growth of |heading error| across one (corrections shrink it)
   // Per output sample (after the start-of-run rest): horizontal position NEES (2 dof) and yaw NEES (1 dof).
-  std::vector<double> nees_horizontal, nees_yaw;
+  std::vector<double> nees_horizontal, nees_yaw, nees_vertical;
   // The same samples: time [s], horizontal error (N, E) [m], its covariance (nn, ee, ne) [m^2], truth yaw
   // [rad] and truth stationary flag (for per-leg diagnostics of the consistency).
   std::vector<double> time_s, truth_yaw_rad;
@@ -66,9 +70,11 @@ struct ZuptConfig {
   double covariance_interval_s = AidingOptions{}.covariance_interval_s;
   double zupt_sigma = AidingOptions{}.zupt_sigma_m_s;
   bool second_opinion = PipelineOptions{}.statistical_second_opinion;
+  double second_opinion_hold_s = PipelineOptions{}.second_opinion_hold_s;
   std::optional<ImuNoise> noise_override;  // replaces the preset's or the rest's noise figures
   std::optional<double> nhc_sigma;
   std::optional<double> yaw_sigma_rad;
+  std::function<void(sim::ImuErrorModel&)> edit_model;  // applied to the preset before the draws
 };
 
 // The Monte-Carlo draws of one seed (ZuptConfig::monte_carlo).
@@ -101,6 +107,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   so.duration_s = c.duration_s;
   const auto scenario = sim::makeScenario(c.scenario, so, error);
   auto model = sim::imuPreset(c.imu);
+  if (c.edit_model) c.edit_model(*model);
   PipelineOptions po;
   if (c.preset_noise) po.noise = sim::noiseFromModel(*model);
   if (c.noise_override) po.noise = c.noise_override;
@@ -124,6 +131,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   po.record_for_smoothing = c.smooth;
   po.detector.kind = c.detector;
   po.statistical_second_opinion = c.second_opinion;
+  po.second_opinion_hold_s = c.second_opinion_hold_s;
   Pipeline pipeline(po);
 
   std::vector<PipelineOutput> outputs;
@@ -166,8 +174,13 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   r.final_P = pipeline.filter().covariance();
   r.drawn_gyro_scale_z = model->gyro.scale_factor(2);
   double nees_sum = 0.0;
-  double moving = 0, still = 0;
+  double moving = 0, still = 0, creeping = 0;
   for (std::size_t k = 0; k < outputs.size(); ++k) {
+    const double speed = truths[k].nav.vel_n_m_s.norm();
+    if (speed > 0.02 && speed < 0.5) {
+      creeping += 1;
+      r.creep_zupt += outputs[k].zupt ? 1.0 : 0.0;
+    }
     if (truths[k].stationary) {
       still += 1;
       r.missed_stationary += outputs[k].stationary ? 0.0 : 1.0;
@@ -193,6 +206,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
       if (truths[k].nav.time_s - truths.front().nav.time_s > kRestSkip_s) {
         r.nees_horizontal.push_back(nees);
         r.nees_yaw.push_back(yaw_err * yaw_err / (outputs[k].sigma_yaw_rad * outputs[k].sigma_yaw_rad));
+        r.nees_vertical.push_back(d.z() * d.z() / (sg.z() * sg.z()));
         r.time_s.push_back(truths[k].nav.time_s);
         r.truth_yaw_rad.push_back(eulerFromDcm(truths[k].nav.C_n_b).yaw_rad);
         r.err_ne_m.emplace_back(d.x(), d.y());
@@ -226,6 +240,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   r.mean_nees_position = nees_sum / static_cast<double>(outputs.size());
   r.false_stationary /= std::max(moving, 1.0);
   r.missed_stationary /= std::max(still, 1.0);
+  r.creep_zupt /= std::max(creeping, 1.0);
   const EulerAngles e = eulerFromDcm(last.nav.C_n_b), et = eulerFromDcm(truths.back().nav.C_n_b);
   r.final_yaw_error_deg = units::radToDeg(wrapPi(e.yaw_rad - et.yaw_rad));
   return r;
