@@ -1,20 +1,32 @@
 // Issue proof: filter consistency. The normalised estimation error squared (NEES) of the horizontal
 // position (2 dof) and of the heading (1 dof), averaged over 20 Monte-Carlo seeds at every output
 // sample, against its 95 % band (tests/aiding/zupt_harness.hpp: consistency()). The seeds draw what the
-// filter's prior describes (initial attitude error, gyro scale factors and misalignments, biases).
+// filter's prior describes (initial position, velocity and attitude errors, gyro scale factors and
+// misalignments, biases).
 //
 // What is asserted: the time mean of the averaged NEES lies inside the band (for a consistent filter
 // it is the number of dof), and the heading NEES stays inside the band nearly all the time. The share
-// of time steps inside the band is printed: a perfectly consistent filter would have 95 %.
+// of time steps inside the band is printed: a perfectly consistent filter would have 95 %, and the
+// regression guards on it hold for the default 20 seeds (deterministic). STRAPDOWN_NEES_SEEDS=100 runs
+// more seeds for a report (docs/aiding.md); the guards are then skipped, a narrower band being a
+// different test, and the zupt+nhc run fails its mean there (2.82 against the band's 2.41).
 
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 
 #include "tests/aiding/zupt_harness.hpp"
 
 using namespace sd;
 
 namespace {
-constexpr int kSeeds = 20;
+constexpr int kDefaultSeeds = 20;
+const int kSeeds = [] {
+  const char* s = std::getenv("STRAPDOWN_NEES_SEEDS");
+  const int n = s ? std::atoi(s) : kDefaultSeeds;
+  return n >= 2 ? n : kDefaultSeeds;
+}();
+const bool kGuards = kSeeds == kDefaultSeeds;
 
 struct Nees {
   test::Consistency horizontal, yaw;
@@ -68,8 +80,10 @@ TEST(ZuptConsistency, RectangleLoopWithNonHolonomicConstraint) {
   // Regression guard for the rotated-frame velocity error (deterministic seeds): 91 % of the steps
   // inside, 5 % above; 69 % and 9 % with the classic velocity error, whose NHC updates acted on a
   // velocity-attitude covariance built from the estimated specific force.
-  EXPECT_GE(n.horizontal.inside, 0.85);
-  EXPECT_LE(n.horizontal.above, 0.08);
+  if (kGuards) {
+    EXPECT_GE(n.horizontal.inside, 0.85);
+    EXPECT_LE(n.horizontal.above, 0.08);
+  }
 }
 
 TEST(ZuptConsistency, RectangleLoopZuptOnlyWithPresetNoise) {
@@ -98,16 +112,21 @@ TEST(ZuptConsistency, RectangleLoopZuptOnlyWithPresetNoise) {
   // with margin and the old one failed by 20x.
   EXPECT_GE(n.scale_filter_m.norm(), n.scale_truth_m.norm() / 3.0);
   EXPECT_GT(n.scale_filter_m.dot(n.scale_truth_m), 0.0);
-  // Regression guard (deterministic seeds): 96 % of the steps inside, none above; 85 % with the classic
+  // Regression guard (deterministic seeds): 97 % of the steps inside, none above; 85 % with the classic
   // velocity error and its heading column zeroed at stops, 58 % before that.
-  EXPECT_GE(n.horizontal.inside, 0.92);
-  EXPECT_LE(n.horizontal.above, 0.02);
+  if (kGuards) {
+    EXPECT_GE(n.horizontal.inside, 0.92);
+    EXPECT_LE(n.horizontal.above, 0.02);
+  }
 }
 
 TEST(ZuptConsistency, SeedPushIsNeverOverConfident) {
-  // The seed's push: errors of a centimetre. The filter is conservative here (its bias walks and ZUPT
-  // noise allow for more than a 2-second push shows), so the assertion is one-sided: never above the
-  // band (over-confidence is what misleads an operator), and not more than 2x conservative in variance.
+  // The seed's push: errors of a centimetre. The filter is conservative here (its ZUPT noise lets the
+  // position wander at rest, where the simulated cart is exactly still), so the assertion is one-sided:
+  // never above the band (over-confidence is what misleads an operator), and not more than 2x
+  // conservative in variance. Guard: 72 % of the steps inside; 58 % (rest noise) and 30 % (preset)
+  // when the seeds started with no position or velocity error while the filter's prior said 1 mm and
+  // 1 cm/s, which made the whole start-of-run rest look conservative.
   for (const bool preset : {false, true}) {
     test::ZuptConfig c;
     c.scenario = "seed_push";
@@ -117,5 +136,8 @@ TEST(ZuptConsistency, SeedPushIsNeverOverConfident) {
     EXPECT_LE(n.horizontal.above, 0.05);
     EXPECT_GE(n.horizontal.mean, 0.5 * n.horizontal.lower);
     EXPECT_GE(n.yaw.inside, 0.9);
+    if (kGuards) {
+      EXPECT_GE(n.horizontal.inside, 0.65);
+    }
   }
 }

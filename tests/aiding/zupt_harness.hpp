@@ -77,18 +77,39 @@ struct ZuptConfig {
   std::function<void(sim::ImuErrorModel&)> edit_model;  // applied to the preset before the draws
 };
 
-// The Monte-Carlo draws of one seed (ZuptConfig::monte_carlo).
-inline void drawMonteCarloTruth(std::uint64_t seed, double scale_sigma, const InitialUncertainty& sigma,
-                                sim::ImuErrorModel& model, NavState& start) {
+// The Monte-Carlo draws of one seed (ZuptConfig::monte_carlo): the truth's gyro scale factors and
+// misalignments, and the filter's initial errors, all from the filter's prior.
+struct InitialError {
+  Eigen::Vector3d phi_rad = Eigen::Vector3d::Zero();  // C_est = (I - [phi x]) C_true
+  Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_ned_m_s = Eigen::Vector3d::Zero();
+};
+
+inline InitialError drawMonteCarloTruth(std::uint64_t seed, double scale_sigma, const InitialUncertainty& sigma,
+                                        sim::ImuErrorModel& model) {
   sim::NormalRng rng(seed, 0x6d63);  // a stream of its own
   for (int i = 0; i < 3; ++i) model.gyro.scale_factor(i) = scale_sigma * rng.next();
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) model.gyro.misalignment(i, j) = i == j ? 0.0 : scale_sigma * rng.next();
   // The filter starts at C_est = (I - [phi x]) C_true with phi ~ N(0, diag(rp, rp, yaw)^2).
-  const Eigen::Vector3d phi(sigma.roll_pitch_rad * rng.next(), sigma.roll_pitch_rad * rng.next(),
-                            sigma.yaw_rad * rng.next());
-  start.q_n_b = (quatFromRotationVector(-phi) * start.q_n_b).normalized();
-  start.C_n_b = start.q_n_b.toRotationMatrix();
+  InitialError e;
+  e.phi_rad = Eigen::Vector3d(sigma.roll_pitch_rad * rng.next(), sigma.roll_pitch_rad * rng.next(),
+                              sigma.yaw_rad * rng.next());
+  for (int i = 0; i < 3; ++i) e.position_ned_m(i) = sigma.position_m * rng.next();
+  for (int i = 0; i < 3; ++i) e.velocity_ned_m_s(i) = sigma.velocity_m_s * rng.next();
+  return e;
+}
+
+// The filter's start: the truth's with the drawn errors.
+inline NavState withInitialError(NavState nav, const InitialError& e) {
+  nav.q_n_b = (quatFromRotationVector(-e.phi_rad) * nav.q_n_b).normalized();
+  nav.C_n_b = nav.q_n_b.toRotationMatrix();
+  const Geodetic p = geodeticFromNed(e.position_ned_m, nav.position());
+  nav.lat_rad = p.lat_rad;
+  nav.lon_rad = p.lon_rad;
+  nav.height_m = p.height_m;
+  nav.vel_n_m_s += e.velocity_ned_m_s;
+  return nav;
 }
 
 // The start-of-run rest (5 s) is excluded from the consistency series: the filter is still learning
@@ -112,19 +133,15 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   if (c.preset_noise) po.noise = sim::noiseFromModel(*model);
   if (c.noise_override) po.noise = c.noise_override;
   if (c.nhc_sigma) po.aiding_options.nhc_sigma_m_s = *c.nhc_sigma;
-  NavState start;
+  InitialError initial_error;
   if (c.monte_carlo) {
     po.initial_sigma = sim::initialUncertaintyFromModel(*model);
     if (c.yaw_sigma_rad) po.initial_sigma.yaw_rad = *c.yaw_sigma_rad;
     const double scale_sigma = po.noise.value_or(ImuNoise{}).gyro_scale_misalignment;
-    drawMonteCarloTruth(c.seed, scale_sigma, po.initial_sigma, *model, start);
+    initial_error = drawMonteCarloTruth(c.seed, scale_sigma, po.initial_sigma, *model);
   }
   sim::Simulator simulator(*scenario, *model, c.seed);
-  po.initial = simulator.initialTruth().nav;
-  if (c.monte_carlo) {
-    po.initial.q_n_b = (start.q_n_b * po.initial.q_n_b).normalized();
-    po.initial.C_n_b = po.initial.q_n_b.toRotationMatrix();
-  }
+  po.initial = withInitialError(simulator.initialTruth().nav, initial_error);
   po.aiding = c.aiding;
   po.aiding_options.covariance_interval_s = c.covariance_interval_s;
   po.aiding_options.zupt_sigma_m_s = c.zupt_sigma;
