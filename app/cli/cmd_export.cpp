@@ -40,7 +40,8 @@ one row per input sample, at the original timestamps (no resampling). A commente
 (device, decoder, calibration, thresholds, counters, annotations). Columns (units in every name):
   host_time_s (runs only), time_s (device time), dt_s, lat_deg, lon_deg, height_m,
   vel_n_m_s, vel_e_m_s, vel_d_m_s, roll_deg, pitch_deg, yaw_deg,
-  sigma_n_m, sigma_e_m, sigma_d_m, sigma_yaw_deg (1-sigma; with --aiding only),
+  sigma_n_m, sigma_e_m, sigma_d_m, sigma_yaw_deg (1-sigma), corr_ne (north-east error correlation;
+  these five with --aiding only),
   stationary_flag, zupt_flag (0/1), detector_statistic, detector_threshold (dimensionless),
   gyro_x_rad_s .. gyro_z_rad_s, accel_x_m_s2 .. accel_z_m_s2 (specific force), temperature_c,
   event (annotation labels: a marker on its nearest sample, a range on every sample inside it)

@@ -41,7 +41,8 @@ options:
   --rest-capture-s S   length of the still start used for noise figures and thresholds (default 5)
 
 With aiding the output adds the columns
-  stationary,zupt,statistic,threshold,sigma_n_m,sigma_e_m,sigma_d_m,sigma_yaw_deg
+  stationary,zupt,statistic,threshold,sigma_n_m,sigma_e_m,sigma_d_m,sigma_yaw_deg,corr_ne
+  (corr_ne: correlation of the north and east errors, for the horizontal error ellipse)
 
 examples:
   strapdown process imu2_increments.txt --format increments \
@@ -56,7 +57,7 @@ exit codes: 0 done, 1 unreadable input (or --on-error stop hit) or unwritable ou
 std::vector<double> aidedColumns(const PipelineOutput& o) {
   return {o.stationary ? 1.0 : 0.0,      o.zupt ? 1.0 : 0.0,       o.detection.statistic,
           o.detection.threshold,         o.sigma_pos_ned_m.x(),    o.sigma_pos_ned_m.y(),
-          o.sigma_pos_ned_m.z(),         units::radToDeg(o.sigma_yaw_rad)};
+          o.sigma_pos_ned_m.z(),         units::radToDeg(o.sigma_yaw_rad), o.corr_ne};
 }
 
 void printSummary(std::ostream& os, const NavState& start, const NavState& end, std::uint64_t samples) {
@@ -115,7 +116,8 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   std::unique_ptr<NavCsvWriter> writer;
   if (const auto out = args.value("output")) {
     std::vector<std::string> extra;
-    if (aided) extra = {"stationary", "zupt", "statistic", "threshold", "sigma_n_m", "sigma_e_m", "sigma_d_m", "sigma_yaw_deg"};
+    if (aided) extra = {"stationary", "zupt", "statistic", "threshold", "sigma_n_m", "sigma_e_m", "sigma_d_m", "sigma_yaw_deg",
+                                "corr_ne"};
     writer = std::make_unique<NavCsvWriter>(*out, extra);
     if (!writer->ok()) {
       io.err << "strapdown process: " << writer->error() << '\n';

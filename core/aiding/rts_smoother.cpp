@@ -42,10 +42,12 @@ std::vector<SmoothedEpoch> RtsSmoother::smooth() const {
   if (n == 0) return out;
   // Backward over the epochs: error just after each epoch's injection and its variances.
   std::vector<ErrorVector> e(n), var(n);
+  std::vector<double> cov_ne(n);  // kept states keep their order, so north and east are kept 0 and 1
   KeptMatrix ps_next = keptBlock(records_[n - 1].P_post);
   KeptVector e_next = KeptVector::Zero();
   e[n - 1].setZero();
   var[n - 1] = records_[n - 1].P_post.diagonal();
+  cov_ne[n - 1] = records_[n - 1].P_post(0, 1);
   for (std::size_t k = n - 1; k-- > 0;) {
     const FilterRecord& next = records_[k + 1];  // holds the propagation k -> k+1
     const ErrorCovariance& p = records_[k].P_post;
@@ -59,6 +61,7 @@ std::vector<SmoothedEpoch> RtsSmoother::smooth() const {
     const KeptMatrix ps = keptBlock(p) + a * (ps_next - p_pred) * a.transpose();
     e[k] = scatter(ek);
     var[k] = p.diagonal();  // the held states keep their forward variance
+    cov_ne[k] = ps(0, 1);
     const ErrorVector vs = scatter(ps.diagonal());
     for (int i = 0; i < es::kStates; ++i)
       if (headingHeld()(i) != 0.0) var[k](i) = vs(i);
@@ -73,12 +76,14 @@ std::vector<SmoothedEpoch> RtsSmoother::smooth() const {
       if (j == m || k == 0) {
         out[o].error = e[k];
         out[o].sigma = var[k].cwiseMax(0.0).cwiseSqrt();
+        out[o].cov_ne_m2 = cov_ne[k];
         continue;
       }
       const double w = static_cast<double>(j) / static_cast<double>(m);
       const ErrorVector before = e[k] + records_[k].dx_injected;
       out[o].error = (1.0 - w) * e[k - 1] + w * before;
       out[o].sigma = ((1.0 - w) * var[k - 1] + w * var[k]).cwiseMax(0.0).cwiseSqrt();
+      out[o].cov_ne_m2 = (1.0 - w) * cov_ne[k - 1] + w * cov_ne[k];
     }
   }
   return out;

@@ -18,13 +18,13 @@ namespace {
 
 enum Col {
   kHostTime, kTime, kDt, kLat, kLon, kHeight, kVelN, kVelE, kVelD, kRoll, kPitch, kYaw,
-  kSigN, kSigE, kSigD, kSigYaw, kStationary, kZupt, kStatistic, kThreshold,
+  kSigN, kSigE, kSigD, kSigYaw, kCorrNe, kStationary, kZupt, kStatistic, kThreshold,
   kGyroX, kGyroY, kGyroZ, kAccelX, kAccelY, kAccelZ, kTemperature, kEvent, kColumnCount
 };
 
 const std::vector<std::string> kNames = {
     "host_time_s", "time_s", "dt_s", "lat_deg", "lon_deg", "height_m", "vel_n_m_s", "vel_e_m_s", "vel_d_m_s",
-    "roll_deg", "pitch_deg", "yaw_deg", "sigma_n_m", "sigma_e_m", "sigma_d_m", "sigma_yaw_deg", "stationary_flag",
+    "roll_deg", "pitch_deg", "yaw_deg", "sigma_n_m", "sigma_e_m", "sigma_d_m", "sigma_yaw_deg", "corr_ne", "stationary_flag",
     "zupt_flag", "detector_statistic", "detector_threshold", "gyro_x_rad_s", "gyro_y_rad_s", "gyro_z_rad_s",
     "accel_x_m_s2", "accel_y_m_s2", "accel_z_m_s2", "temperature_c", "event"};
 
@@ -156,7 +156,7 @@ std::vector<std::string> defaultExportColumns(bool has_host_time, bool aided) {
     if (i != kHostTime || has_host_time) cols.push_back(kNames[static_cast<std::size_t>(i)]);
   }
   for (int i = kLat; i < kEvent; ++i) {
-    if (i >= kSigN && i <= kSigYaw && !aided) continue;
+    if (i >= kSigN && i <= kCorrNe && !aided) continue;
     cols.push_back(kNames[static_cast<std::size_t>(i)]);
   }
   return cols;
@@ -225,6 +225,7 @@ void ExportCsvWriter::write(const ExportRow& row) {
       case kSigE: appendNumber(line_, o.sigma_pos_ned_m.y()); break;
       case kSigD: appendNumber(line_, o.sigma_pos_ned_m.z()); break;
       case kSigYaw: appendNumber(line_, units::radToDeg(o.sigma_yaw_rad)); break;
+      case kCorrNe: appendNumber(line_, o.corr_ne); break;
       case kStationary: line_ += o.stationary ? '1' : '0'; break;
       case kZupt: line_ += o.zupt ? '1' : '0'; break;
       case kStatistic: appendNumber(line_, o.detection.statistic); break;

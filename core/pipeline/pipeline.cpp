@@ -205,6 +205,7 @@ bool Pipeline::smooth(std::vector<PipelineOutput>& outputs) const {
     outputs[k].gyro_bias_rad_s += sm[k].error.segment<3>(es::kGyroBias);
     outputs[k].accel_bias_m_s2 += sm[k].error.segment<3>(es::kAccelBias);
     outputs[k].sigma_pos_ned_m = sm[k].sigma.head<3>();
+    outputs[k].corr_ne = correlation(sm[k].cov_ne_m2, outputs[k].sigma_pos_ned_m.x(), outputs[k].sigma_pos_ned_m.y());
     outputs[k].sigma_yaw_rad = sm[k].sigma(8);
   }
   return true;

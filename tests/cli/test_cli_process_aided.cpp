@@ -58,8 +58,8 @@ TEST(CliProcessAided, ZuptSmoothedReturnsToStartAndWritesSigmas) {
   const auto f = lastRow(test::readFile(output), header);
   EXPECT_EQ(header,
             "time_s,lat_deg,lon_deg,height_m,vel_n_m_s,vel_e_m_s,vel_d_m_s,roll_deg,pitch_deg,yaw_deg,stationary,zupt,"
-            "statistic,threshold,sigma_n_m,sigma_e_m,sigma_d_m,sigma_yaw_deg");
-  ASSERT_EQ(f.size(), 18u);
+            "statistic,threshold,sigma_n_m,sigma_e_m,sigma_d_m,sigma_yaw_deg,corr_ne");
+  ASSERT_EQ(f.size(), 19u);
   // Back at the start: 1 deg of latitude is 111 km, so 5 cm is 4.5e-7 deg.
   EXPECT_NEAR(std::stod(f[1]), 40.752169, 4.5e-7);
   EXPECT_NEAR(std::stod(f[2]), -89.672332, 6e-7);
@@ -67,6 +67,20 @@ TEST(CliProcessAided, ZuptSmoothedReturnsToStartAndWritesSigmas) {
   EXPECT_GT(std::stod(f[14]), 0.0);          // sigma north is a real number
   EXPECT_LT(std::stod(f[14]), 0.1);
   EXPECT_NE(r.out.find("(smoothed)"), std::string::npos) << r.out;
+  // The north-east correlation: a number in [-1, 1], and at the last epoch the smoother's covariance
+  // is the forward filter's (P^s_N = P_N), so the forward run's last row must agree, up to what one
+  // 20 ms epoch at rest changes (the forward row shows the last full epoch, the smoother ends on the
+  // final partial one): 3.6e-6 here.
+  const double corr = std::stod(f[18]);
+  EXPECT_LE(std::abs(corr), 1.0);
+  const std::string forward_out = test::scratchPath("cli_seed_push_forward.csv");
+  const auto rf = runCli({"process", input, "--init-lla", "40.752169,-89.672332,250", "--aiding", "zupt", "--output",
+                          forward_out});
+  ASSERT_EQ(rf.code, 0) << rf.err;
+  const auto ff = lastRow(test::readFile(forward_out), header);
+  ASSERT_EQ(ff.size(), 19u);
+  EXPECT_NEAR(std::stod(ff[18]), corr, 1e-4);
+  EXPECT_NE(ff[18], "0");
 }
 
 TEST(CliProcessAided, BadAidingOptionsAreUsageErrors) {
