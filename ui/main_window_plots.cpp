@@ -93,6 +93,7 @@ void MainWindow::buildPlots() {
   auto* right = new QSplitter(Qt::Vertical);
   horizon_ = new AttitudeIndicator;
   track_ = new TrackView(nav, S::kPosN, S::kPosE);
+  track_->setUncertainty(S::kSigmaN, S::kSigmaE, S::kCorrNE);
   right->addWidget(horizon_);
   right->addWidget(track_);
   right->setStretchFactor(0, 2);

@@ -50,6 +50,7 @@ void SessionModel::append(quint64 job, const SessionBatch& batch) {
     v[kPosEHi] = f(ned.y() + o.sigma_pos_ned_m.y());
     v[kPosELo] = f(ned.y() - o.sigma_pos_ned_m.y());
     v[kSigmaYaw] = deg(o.sigma_yaw_rad);
+    v[kCorrNE] = f(o.corr_ne);
     v[kStatistic] = f(o.detection.statistic);
     v[kThreshold] = f(o.detection.threshold);
     v[kStationary] = o.stationary ? 1.0f : 0.0f;

@@ -47,6 +47,7 @@ class SessionModel : public QObject {
     kRoll, kPitch, kYaw, kVelN, kVelE, kVelD, kPosN, kPosE, kPosD,
     kPosNHi, kPosNLo, kPosEHi, kPosELo,      // position +- 1 sigma (NaN without aiding)
     kSigmaN, kSigmaE, kSigmaD, kSigmaYaw,    // m, m, m, deg
+    kCorrNE,                                 // north-east error correlation (the error ellipse)
     kStatistic, kThreshold, kStationary, kNavChannels
   };
   enum Raw { kGyroX, kGyroY, kGyroZ, kAccelX, kAccelY, kAccelZ, kRawChannels };

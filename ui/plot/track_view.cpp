@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/plot/error_ellipse.hpp"
 #include "ui/plot/trace_layer.hpp"
 
 namespace sd::ui {
@@ -31,7 +32,7 @@ TrackView::TrackView(const History* history, int north, int east, QWidget* paren
   setRenderHint(QPainter::Antialiasing, false);
   setMinimumSize(220, 200);
   track_ = new TraceLayer(c);
-  track_->resize(1);
+  track_->resize(2);  // the track, the error ellipse
   track_->setZValue(50);  // above the grid
   start_ = new QScatterSeries;
   cursor_ = new QScatterSeries;
@@ -71,11 +72,20 @@ void TrackView::setDark(bool dark) {
   QPen p(dark ? QColor(100, 180, 255) : QColor(20, 90, 200), 1.0);
   p.setCosmetic(true);
   track_->setPen(0, p);
+  QPen ep(QColor(220, 60, 50), 1.0);
+  ep.setCosmetic(true);
+  track_->setPen(1, ep);
   track_->update();
   start_->setColor(QColor(40, 170, 70));
   start_->setBorderColor(Qt::transparent);
   cursor_->setColor(QColor(220, 60, 50));
   cursor_->setBorderColor(Qt::transparent);
+}
+
+void TrackView::setUncertainty(int sigma_north, int sigma_east, int corr_ne) {
+  sigma_n_ = sigma_north;
+  sigma_e_ = sigma_east;
+  corr_ = corr_ne;
 }
 
 void TrackView::resizeEvent(QResizeEvent* e) {
@@ -151,6 +161,10 @@ void TrackView::refresh() {
   QPolygonF& line = track_->line(0);
   line.clear();
   const double x0 = x_->min(), y0 = y_->min(), s = 1.0 / m_per_px;
+  px_area_ = area;
+  px_x0_ = x0;
+  px_y0_ = y0;
+  px_scale_ = s;
   auto px = [&](double east, double north) {
     return QPointF(area.left() + (east - x0) * s, area.bottom() - (north - y0) * s);
   };
@@ -169,10 +183,23 @@ void TrackView::setCursorTime(double t_s, bool visible) {
   cursor_visible_ = visible;
   if (history_->empty()) {
     cursor_->clear();
+    ellipse_m_.clear();
+    track_->line(1).clear();
     return;
   }
   const std::size_t i = visible ? history_->nearest(t_s) : history_->size() - 1;
-  cursor_->replace({QPointF(history_->channel(east_)[i], history_->channel(north_)[i])});
+  const double n = history_->channel(north_)[i], e = history_->channel(east_)[i];
+  cursor_->replace({QPointF(e, n)});
+  ellipse_m_.clear();
+  if (sigma_n_ >= 0 && sigma_e_ >= 0 && corr_ >= 0)
+    ellipse_m_ = errorEllipse(n, e, history_->channel(sigma_n_)[i], history_->channel(sigma_e_)[i],
+                              history_->channel(corr_)[i]);
+  QPolygonF& line = track_->line(1);
+  line.clear();
+  for (const QPointF& p : ellipse_m_)
+    line.append(QPointF(px_area_.left() + (p.x() - px_x0_) * px_scale_,
+                        px_area_.bottom() - (p.y() - px_y0_) * px_scale_));
+  track_->update();
 }
 
 }  // namespace sd::ui

@@ -24,6 +24,11 @@ class TrackView : public QChartView {
  public:
   // north/east: channels of `history` in metres.
   TrackView(const History* history, int north, int east, QWidget* parent = nullptr);
+  // Channels of the 1-sigma north and east errors [m] and their correlation: the view then draws the
+  // error ellipse at the cursor (at the newest sample while following).
+  void setUncertainty(int sigma_north, int sigma_east, int corr_ne);
+  // The ellipse drawn now, (east, north) [m]; empty without uncertainty.
+  const QPolygonF& ellipse() const { return ellipse_m_; }
   void refresh();
   void setCursorTime(double t_s, bool visible);
   void setDark(bool dark);
@@ -37,6 +42,11 @@ class TrackView : public QChartView {
 
   const History* history_;
   int north_, east_;
+  int sigma_n_ = -1, sigma_e_ = -1, corr_ = -1;
+  QPolygonF ellipse_m_;
+  // Metres to pixels of the last refresh.
+  QRectF px_area_;
+  double px_x0_ = 0.0, px_y0_ = 0.0, px_scale_ = 1.0;
   TraceLayer* track_;
   QScatterSeries* start_;
   QScatterSeries* cursor_;
