@@ -116,8 +116,9 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   std::unique_ptr<NavCsvWriter> writer;
   if (const auto out = args.value("output")) {
     std::vector<std::string> extra;
-    if (aided) extra = {"stationary", "zupt", "statistic", "threshold", "sigma_n_m", "sigma_e_m", "sigma_d_m", "sigma_yaw_deg",
-                                "corr_ne"};
+    if (aided)
+      extra = {"stationary", "zupt",          "statistic",     "threshold", "sigma_n_m",
+               "sigma_e_m",  "sigma_d_m",     "sigma_yaw_deg", "corr_ne"};
     writer = std::make_unique<NavCsvWriter>(*out, extra);
     if (!writer->ok()) {
       io.err << "strapdown process: " << writer->error() << '\n';

@@ -41,7 +41,7 @@ struct ZuptRun {
   double max_stop_yaw_drift_deg = 0.0;  // largest heading-error change across one truly still stretch
   double max_stop_yaw_growth_deg = 0.0;  // largest growth of |heading error| across one (corrections shrink it)
   // Per output sample (after the start-of-run rest): horizontal position NEES (2 dof) and yaw NEES (1 dof).
-  std::vector<double> nees_horizontal, nees_yaw, nees_vertical;
+  std::vector<double> nees_horizontal, nees_yaw;
   // The same samples: time [s], horizontal error (N, E) [m], its covariance (nn, ee, ne) [m^2], truth yaw
   // [rad] and truth stationary flag (for per-leg diagnostics of the consistency).
   std::vector<double> time_s, truth_yaw_rad;
@@ -223,7 +223,6 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
       if (truths[k].nav.time_s - truths.front().nav.time_s > kRestSkip_s) {
         r.nees_horizontal.push_back(nees);
         r.nees_yaw.push_back(yaw_err * yaw_err / (outputs[k].sigma_yaw_rad * outputs[k].sigma_yaw_rad));
-        r.nees_vertical.push_back(d.z() * d.z() / (sg.z() * sg.z()));
         r.time_s.push_back(truths[k].nav.time_s);
         r.truth_yaw_rad.push_back(eulerFromDcm(truths[k].nav.C_n_b).yaw_rad);
         r.err_ne_m.emplace_back(d.x(), d.y());

@@ -160,17 +160,13 @@ void TrackView::refresh() {
   // To pixels, plus the newest sample (always drawn, so the line reaches the cursor dot).
   QPolygonF& line = track_->line(0);
   line.clear();
-  const double x0 = x_->min(), y0 = y_->min(), s = 1.0 / m_per_px;
   px_area_ = area;
-  px_x0_ = x0;
-  px_y0_ = y0;
-  px_scale_ = s;
-  auto px = [&](double east, double north) {
-    return QPointF(area.left() + (east - x0) * s, area.bottom() - (north - y0) * s);
-  };
-  for (const QPointF& p : thinned_) line.append(px(p.x(), p.y()));
+  px_x0_ = x_->min();
+  px_y0_ = y_->min();
+  px_scale_ = 1.0 / m_per_px;
+  for (const QPointF& p : thinned_) line.append(toPixels(p.x(), p.y()));
   if (count > 0 && !(thinned_.back() == QPointF(e[count - 1], n[count - 1])))
-    line.append(px(e[count - 1], n[count - 1]));
+    line.append(toPixels(e[count - 1], n[count - 1]));
   track_->setArea(area);
   track_->update();
   last_points_ = static_cast<int>(line.size());
@@ -196,10 +192,12 @@ void TrackView::setCursorTime(double t_s, bool visible) {
                               history_->channel(corr_)[i]);
   QPolygonF& line = track_->line(1);
   line.clear();
-  for (const QPointF& p : ellipse_m_)
-    line.append(QPointF(px_area_.left() + (p.x() - px_x0_) * px_scale_,
-                        px_area_.bottom() - (p.y() - px_y0_) * px_scale_));
+  for (const QPointF& p : ellipse_m_) line.append(toPixels(p.x(), p.y()));
   track_->update();
+}
+
+QPointF TrackView::toPixels(double east_m, double north_m) const {
+  return QPointF(px_area_.left() + (east_m - px_x0_) * px_scale_, px_area_.bottom() - (north_m - px_y0_) * px_scale_);
 }
 
 }  // namespace sd::ui

@@ -44,7 +44,8 @@ class TrackView : public QChartView {
   int north_, east_;
   int sigma_n_ = -1, sigma_e_ = -1, corr_ = -1;
   QPolygonF ellipse_m_;
-  // Metres to pixels of the last refresh.
+  // Metres (east, north) to pixels, with the mapping of the last refresh.
+  QPointF toPixels(double east_m, double north_m) const;
   QRectF px_area_;
   double px_x0_ = 0.0, px_y0_ = 0.0, px_scale_ = 1.0;
   TraceLayer* track_;
