@@ -49,8 +49,8 @@ void resetScalePrior(ErrorCovariance& P, double sigma) {
 }  // namespace
 
 ErrorStateFilter::ErrorStateFilter(const AidingOptions& options, const ImuNoise& noise,
-                                   const InitialUncertainty& init, double hold_height_m)
-    : options_(options), noise_(noise), hold_height_m_(hold_height_m) {
+                                   const InitialUncertainty& init, const Geodetic& origin, double hold_height_m)
+    : options_(options), noise_(noise), origin_(origin), hold_height_m_(hold_height_m) {
   ErrorVector sigma = ErrorVector::Zero();
   sigma.segment<3>(kPos).setConstant(init.position_m);
   sigma.segment<3>(kVel).setConstant(init.velocity_m_s);
@@ -62,6 +62,7 @@ ErrorStateFilter::ErrorStateFilter(const AidingOptions& options, const ImuNoise&
   record_.P_post = P_;
   record_.vel_att.setZero();
   record_.v_cross.setZero();
+  record_.r_cross.setZero();
   record_.C_n_b.setIdentity();
   record_.coriolis.setZero();
   record_.w_in_cross.setZero();
@@ -94,14 +95,14 @@ ErrorCovariance applyErrorDynamics(const FilterRecord& r, const ErrorCovariance&
   Eigen::Matrix<double, 3, es::kStates> gyro;
   gyro.noalias() = r.C_n_b * X.middleRows<3>(kGyroBias);
   gyro.noalias() += r.scale_coupling * X.middleRows<9>(kGyroScale);
+  const Eigen::Matrix<double, 3, es::kStates> earth_turn = r.w_in_cross * X.middleRows<3>(kAtt);
   y.middleRows<3>(kPos) = X.middleRows<3>(kVel);
-  y.middleRows<3>(kPos).noalias() += r.v_cross * X.middleRows<3>(kAtt);
+  y.middleRows<3>(kPos).noalias() += r.r_cross * (earth_turn + gyro);
   y.middleRows<3>(kVel).noalias() = r.vel_att * X.middleRows<3>(kAtt);
   y.middleRows<3>(kVel).noalias() += r.C_n_b * X.middleRows<3>(kAccelBias);
   y.middleRows<3>(kVel).noalias() -= r.coriolis * X.middleRows<3>(kVel);
   y.middleRows<3>(kVel).noalias() += r.v_cross * gyro;
-  y.middleRows<3>(kAtt).noalias() = -r.w_in_cross * X.middleRows<3>(kAtt);
-  y.middleRows<3>(kAtt) -= gyro;
+  y.middleRows<3>(kAtt) = -earth_turn - gyro;
   y.bottomRows<es::kStates - kGyroBias>().setZero();
   return y;
 }
@@ -116,8 +117,15 @@ ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance
   // Discrete process noise: white sensor noise resolved into NED, random walks of the sensor states.
   const Eigen::Matrix3d qa = r.C_n_b * noise.accel_white_m_s2_sqrt_hz.cwiseAbs2().asDiagonal() * r.C_n_b.transpose();
   const Eigen::Matrix3d qg = r.C_n_b * noise.gyro_white_rad_s_sqrt_hz.cwiseAbs2().asDiagonal() * r.C_n_b.transpose();
-  // Gyro noise turns phi by -C_n_b n_g and so e_v = dv - [v x] phi by +[v x] C_n_b n_g.
+  // Gyro noise w turns phi by -w, and so e_v by +[v x] w and e_r by +[r x] w: noise gain G = ([r x];
+  // [v x]; -I) on (e_r, e_v, phi), Q = G qg G^T ([a x]^T = -[a x]).
   const Eigen::Matrix3d vqg = r.v_cross * qg;
+  const Eigen::Matrix3d rqg = r.r_cross * qg;
+  out.block<3, 3>(kPos, kPos) -= rqg * r.r_cross * dt;
+  out.block<3, 3>(kPos, kVel) -= rqg * r.v_cross * dt;
+  out.block<3, 3>(kVel, kPos) -= (rqg * r.v_cross).transpose() * dt;
+  out.block<3, 3>(kPos, kAtt) -= rqg * dt;
+  out.block<3, 3>(kAtt, kPos) -= rqg.transpose() * dt;
   out.block<3, 3>(kVel, kVel) += (qa - vqg * r.v_cross) * dt;
   out.block<3, 3>(kVel, kAtt) -= vqg * dt;
   out.block<3, 3>(kAtt, kVel) -= vqg.transpose() * dt;
@@ -155,6 +163,8 @@ bool ErrorStateFilter::step(NavState& nav, const EpochEarth& earth, const ImuSam
   if (acc_dt_s_ + 0.5 * dt < options_.covariance_interval_s) return false;
   predict(earth);
   measure(nav, earth);
+  r_begin_n_m_ = positionFromOrigin(nav, origin_, earth);
+  record_.r_n_m = r_begin_n_m_;
   beginEpoch();
   return true;
 }
@@ -162,6 +172,8 @@ bool ErrorStateFilter::step(NavState& nav, const EpochEarth& earth, const ImuSam
 bool ErrorStateFilter::close() {
   if (acc_samples_ == 0) return false;
   predict(last_earth_);
+  r_begin_n_m_ += acc_v_dt_;
+  record_.r_n_m = r_begin_n_m_;
   record_.dx_injected.setZero();
   record_.P_post = P_;
   corrected_ = false;
@@ -174,6 +186,7 @@ void ErrorStateFilter::predict(const EpochEarth& earth) {
   record_.dt_s = dt;
   record_.C_n_b = acc_C_dt_ / dt;
   record_.v_cross = skew(acc_v_dt_ / dt);
+  record_.r_cross = skew(r_begin_n_m_ + 0.5 * acc_v_dt_);  // mean over the interval
   record_.coriolis = skew(2.0 * earth.omega_ie_n + earth.omega_en_n);
   record_.w_in_cross = skew(earth.omega_ie_n + earth.omega_en_n);
   // d(e_v)/dt per phi, from e_v = dv - [v x] phi with dv' = [f x] phi - coriolis dv and
@@ -253,7 +266,10 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
     measured = true;
   }
   if (options_.height_hold) {
-    scalarUpdate(-unitRow(kPos + 2), nav.height_m - hold_height_m_, options_.height_sigma_m * options_.height_sigma_m);
+    // Height error -dr_d, dr = e_r + [r x] phi: the tilt turns a point away from the origin up or down.
+    ErrorRow h = -unitRow(kPos + 2);
+    h.segment<3>(kAtt) = -skew(positionFromOrigin(nav, origin_, earth)).row(2);
+    scalarUpdate(h, nav.height_m - hold_height_m_, options_.height_sigma_m * options_.height_sigma_m);
     measured = true;
   }
   P_ = 0.5 * (P_ + P_.transpose());
@@ -286,23 +302,60 @@ Eigen::Matrix3d ErrorStateFilter::stillGyroResidualCov(double dt_s) const {
 }
 
 void ErrorStateFilter::inject(NavState& nav, const EpochEarth& earth) {
-  applyCorrection(nav, dx_, earth);
+  applyCorrection(nav, dx_, earth, origin_);
   gyro_bias_ += dx_.segment<3>(kGyroBias);
   accel_bias_ += dx_.segment<3>(kAccelBias);
   gyro_scale_ += Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(dx_.data() + kGyroScale);
 }
 
-void applyCorrection(NavState& nav, const ErrorVector& dx, const EpochEarth& earth) {
-  // Errors are estimate - truth: remove them. Position error is in NED metres.
-  nav.lat_rad -= dx(0) / (earth.meridian_radius_m + nav.height_m);
-  nav.lon_rad -= dx(1) / ((earth.prime_vertical_radius_m + nav.height_m) * std::cos(nav.lat_rad));
-  nav.height_m += dx(2);
-  // C_true = (I + [phi x]) C_est, to first order exp(phi) C_est; v_true = exp(phi) (v_est - e_v).
+Eigen::Vector3d positionFromOrigin(const NavState& nav, const Geodetic& origin, const EpochEarth& earth) {
+  return {(nav.lat_rad - origin.lat_rad) * (earth.meridian_radius_m + nav.height_m),
+          (nav.lon_rad - origin.lon_rad) * (earth.prime_vertical_radius_m + nav.height_m) * std::cos(nav.lat_rad),
+          origin.height_m - nav.height_m};
+}
+
+void applyCorrection(NavState& nav, const ErrorVector& dx, const EpochEarth& earth, const Geodetic& origin) {
+  // Errors are estimate - truth: remove them. The NED position error is dr = e_r + [r x] phi (a single
+  // epoch's phi is small: first order is exact enough).
   const Eigen::Vector3d phi = dx.segment<3>(kAtt);
+  const Eigen::Vector3d dr = dx.segment<3>(kPos) + positionFromOrigin(nav, origin, earth).cross(phi);
+  nav.lat_rad -= dr(0) / (earth.meridian_radius_m + nav.height_m);
+  nav.lon_rad -= dr(1) / ((earth.prime_vertical_radius_m + nav.height_m) * std::cos(nav.lat_rad));
+  nav.height_m += dr(2);
+  // C_true = (I + [phi x]) C_est, to first order exp(phi) C_est; v_true = exp(phi) (v_est - e_v).
   const Eigen::Matrix3d turn = dcmFromRotationVector(phi);
   nav.vel_n_m_s = turn * (nav.vel_n_m_s - dx.segment<3>(kVel));
   nav.q_n_b = (quatFromRotationVector(phi) * nav.q_n_b).normalized();
   nav.C_n_b = turn * nav.C_n_b;
+}
+
+PosAttCovariance posAttBlock(const ErrorCovariance& P) {
+  PosAttCovariance b;
+  b << P.block<3, 3>(kPos, kPos), P.block<3, 3>(kPos, kAtt), P.block<3, 3>(kAtt, kPos), P.block<3, 3>(kAtt, kAtt);
+  return b;
+}
+
+PositionUncertainty positionUncertainty(const PosAttCovariance& p_pos_att, const Eigen::Vector3d& r_n_m) {
+  Eigen::Matrix<double, 3, 6> t;
+  t << Eigen::Matrix3d::Identity(), skew(r_n_m);
+  const Eigen::Matrix3d p_dr = t * p_pos_att * t.transpose();
+  PositionUncertainty u;
+  u.sigma_ned_m = p_dr.diagonal().cwiseMax(0.0).cwiseSqrt();
+  u.cov_ne_m2 = p_dr(0, 1);
+  const double s2 = p_pos_att(5, 5);
+  if (!(s2 > 0.0)) return u;
+  const Eigen::Vector2d l = (t * p_pos_att.col(5)).head<2>() / s2;  // horizontal error per unit phi_z
+  const Eigen::Vector2d d(-l.y(), l.x());                            // J l
+  const Eigen::Matrix2d rest = p_dr.topLeftCorner<2, 2>() - s2 * l * l.transpose();
+  const double round = 0.5 * rest.trace();
+  const double a = 1.5 - 2.0 * std::exp(-0.5 * s2) + 0.5 * std::exp(-2.0 * s2);
+  const double b = 0.5 * (1.0 - std::exp(-2.0 * s2));
+  const Eigen::Matrix2d h = round * Eigen::Matrix2d::Identity() +
+                            std::exp(-2.0 * s2) * (rest - round * Eigen::Matrix2d::Identity()) +
+                            b * l * l.transpose() + a * d * d.transpose();
+  u.sigma_ned_m.head<2>() = h.diagonal().cwiseMax(0.0).cwiseSqrt();
+  u.cov_ne_m2 = h(0, 1);
+  return u;
 }
 
 }  // namespace sd

@@ -1,6 +1,6 @@
 #pragma once
 // Error-state (indirect) Kalman filter on top of the strapdown mechanization, 24 states:
-//   [0..2] position error NED [m], [3..5] velocity error NED [m/s] in the rotated frame (below),
+//   [0..2] position error NED [m] and [3..5] velocity error NED [m/s], both in the rotated frame (below),
 //   [6..8] attitude error phi [rad] (C_est = (I - [phi x]) C_true), [9..11] gyro bias error [rad/s],
 //   [12..14] accel bias error [m/s^2], [15..23] gyro scale-factor and misalignment error dK [-],
 //   row-major (the gyro reads (I + K) w + b).
@@ -8,20 +8,27 @@
 // w + dbg + dK w. Closed loop: every update is injected into the navigation state and the sensor
 // estimates, and the error state returns to zero.
 //
-// The velocity error is the invariant one (Barrau & Bonnabel 2017, right-invariant on SE_2(3)):
-//   e_v = v_est - (I - [phi x]) v_true = dv - [v x] phi,
-// the estimated velocity against the true one turned by the attitude error. With it the error
-// dynamics lose the specific force (Groves 2013, Eq. 14.63-14.65, local-navigation-frame form, curvature
-// couplings of a metre-scale cart dropped; the scale/misalignment term from Eq. 14.7):
-//   d(dr)/dt  = e_v + [v x] phi
-//   d(e_v)/dt = -[g_n x] phi + C_n_b dba + [v x] C_n_b (dbg + dK w_b) - (2 w_ie + w_en) x dv
-//   d(phi)/dt = -w_in x phi - C_n_b (dbg + dK w_b)
+// The velocity and position errors are the invariant ones (Barrau & Bonnabel 2017, right-invariant on
+// SE_2(3)): the estimate against the truth turned by the attitude error,
+//   e_v = v_est - (I - [phi x]) v_true = dv - [v x] phi,   e_r = r_est - (I - [phi x]) r_true = dr - [r x] phi,
+// with r the position from the origin (the run's start; NED metres). A cart with zero-velocity and
+// non-holonomic aiding only has no heading reference, and its whole future turns with any heading
+// error about where that error arose. In these coordinates a heading error is a rotation of the
+// solution about the origin, so what the measurements teach about e_r and e_v stays true under it.
+// The error dynamics lose the specific force and the velocity (Groves 2013, Eq. 14.63-14.65,
+// local-navigation-frame form, curvature couplings of a metre-scale cart dropped; the
+// scale/misalignment term from Eq. 14.7); with g = C_n_b (dbg + dK w_b) the gyro error in NED:
+//   d(e_r)/dt = e_v + [r x] ([w_in x] phi + g)
+//   d(e_v)/dt = -[g_n x] phi + C_n_b dba + [v x] g - (2 w_ie + w_en) x dv
+//   d(phi)/dt = -w_in x phi - g
 // In the classic form d(dv)/dt = [f_n x] phi + ..., [f_n x] evaluated at the *estimated* specific force
 // couples heading into velocity wherever the estimate's horizontal force is its tilt and bias error (a
 // cart standing still or turning on the spot): the ZUPTs then "observed" heading and the z scale
 // factor and wiped the position's correlation with them. Here heading never enters velocity (the
-// [g_n x] column of a vertical g is zero), the Jacobians depend only on the estimated velocity, and a
-// ZUPT (e_v = v_est when v_true = 0) and the non-holonomic constraint (C_b_n e_v) measure e_v alone.
+// [g_n x] column of a vertical g is zero), and a ZUPT (e_v = v_est when v_true = 0) and the
+// non-holonomic constraint (C_b_n e_v) measure e_v alone. With the classic position error a ZUPT that
+// moved the position along the track left its heading sensitivity behind (rotation about the wrong
+// point); e_r moves both together.
 // dK matters because a cart turns one way: a 0.8 % z scale factor is 14 deg of heading after five
 // laps, an error that grows with the turned angle, not as a random walk.
 //
@@ -35,6 +42,7 @@
 #include <cstdint>
 
 #include "core/aiding/imu_noise.hpp"
+#include "core/nav/geodesy.hpp"
 #include "core/nav/imu_sample.hpp"
 #include "core/nav/nav_state.hpp"
 #include "core/nav/strapdown.hpp"
@@ -82,6 +90,8 @@ struct FilterRecord {
   ErrorCovariance P_post;
   Eigen::Matrix3d vel_att;     // d(e_v)/dt per phi: -[g_n x] and the earth-rate terms
   Eigen::Matrix3d v_cross;     // [v_n x], mean over the interval
+  Eigen::Matrix3d r_cross;     // [r_n x], position from the origin, mean over the interval
+  Eigen::Vector3d r_n_m = Eigen::Vector3d::Zero();  // position from the origin after the epoch
   Eigen::Matrix3d C_n_b;       // mean over the interval
   Eigen::Matrix3d coriolis;    // [(2 w_ie + w_en) x]
   Eigen::Matrix3d w_in_cross;  // [w_in x]
@@ -94,8 +104,9 @@ struct FilterRecord {
 
 class ErrorStateFilter {
  public:
+  // `origin`: where the run starts, the point heading errors turn the solution about.
   ErrorStateFilter(const AidingOptions& options, const ImuNoise& noise, const InitialUncertainty& init,
-                   double hold_height_m);
+                   const Geodetic& origin, double hold_height_m);
 
   // Removes the estimated gyro/accel biases and gyro scale/misalignment from a sample's increments.
   void compensate(ImuSample& s) const;
@@ -118,6 +129,7 @@ class ErrorStateFilter {
   const ImuNoise& noise() const { return noise_; }
   const ErrorCovariance& covariance() const { return P_; }
   const AidingOptions& options() const { return options_; }
+  const Geodetic& origin() const { return origin_; }
 
   const FilterRecord& lastRecord() const { return record_; }
 
@@ -137,6 +149,7 @@ class ErrorStateFilter {
 
   AidingOptions options_;
   ImuNoise noise_;
+  Geodetic origin_;
   double hold_height_m_;
   ErrorCovariance P_;
   ErrorVector dx_ = ErrorVector::Zero();
@@ -153,6 +166,7 @@ class ErrorStateFilter {
   Eigen::Vector3d acc_v_dt_ = Eigen::Vector3d::Zero();     // sum of v_n dt
   Eigen::Matrix<double, 3, 9> acc_scale_ = Eigen::Matrix<double, 3, 9>::Zero();  // sum of C_n_b Omega(dtheta)
   Eigen::Vector3d acc_dtheta_b_ = Eigen::Vector3d::Zero();  // compensated body rotation
+  Eigen::Vector3d r_begin_n_m_ = Eigen::Vector3d::Zero();  // position from the origin at the epoch's start
   std::uint32_t acc_samples_ = 0;
   bool acc_all_zupt_ = true;
   EpochEarth last_earth_;
@@ -167,7 +181,28 @@ ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance
 // (see the comments in the source); the smoother holds them too.
 const ErrorVector& headingHeld();
 
+// NED position of `nav` from `origin` [m], in the local (flat) form the corrections use: exact to r^2/R,
+// far below a millimetre over a cart's run.
+Eigen::Vector3d positionFromOrigin(const NavState& nav, const Geodetic& origin, const EpochEarth& earth);
+
 // Convert an error-state correction into a corrected navigation state (the closed-loop injection).
-void applyCorrection(NavState& nav, const ErrorVector& dx, const EpochEarth& earth);
+void applyCorrection(NavState& nav, const ErrorVector& dx, const EpochEarth& earth, const Geodetic& origin);
+
+// The position's uncertainty about the estimate, in NED, from the (e_r, phi) block of the covariance
+// and the position from the origin. dr = e_r + [r x] phi; its horizontal part is then taken through the
+// heading error exactly instead of to first order: the part of the error that heading explains
+// (regression L phi_z) is a rotation about r - d, d = J L (J the 2-D quarter turn), and for psi ~ N(0, s^2)
+//   E[(I - R(psi)) d d^T (I - R(psi))^T] = A d d^T + B (J d)(J d)^T,
+//   A = E[(1 - cos psi)^2] = 3/2 - 2 e^(-s^2/2) + e^(-2 s^2)/2,  B = E[sin^2 psi] = (1 - e^(-2 s^2))/2,
+// and the rest of the error turns with it (its ellipse's eccentric part shrinks by e^(-2 s^2)). To first
+// order this is the linear covariance; at the 10-20 deg of heading sigma of an unaided cart after a few
+// laps the A term (~3/4 s^4 |d|^2) is what the banana-shaped error puts across the track.
+struct PositionUncertainty {
+  Eigen::Vector3d sigma_ned_m = Eigen::Vector3d::Zero();
+  double cov_ne_m2 = 0.0;
+};
+using PosAttCovariance = Eigen::Matrix<double, 6, 6>;  // (e_r, phi)
+PositionUncertainty positionUncertainty(const PosAttCovariance& p_pos_att, const Eigen::Vector3d& r_n_m);
+PosAttCovariance posAttBlock(const ErrorCovariance& P);
 
 }  // namespace sd

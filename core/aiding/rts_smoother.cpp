@@ -29,6 +29,17 @@ const Eigen::PermutationMatrix<es::kStates>& keptFirst() {
 
 KeptMatrix keptBlock(const ErrorCovariance& m) { return (keptFirst() * m * keptFirst().transpose()).topLeftCorner<kKept, kKept>(); }
 KeptVector kept(const ErrorVector& v) { return (keptFirst() * v).head<kKept>(); }
+// The (e_r, phi) block with the smoothed kept part; heading, held, keeps its forward row. The kept
+// states keep their order: position is kept 0-2 and roll/pitch kept 6-7.
+PosAttCovariance smoothedPosAtt(const KeptMatrix& ps, const ErrorCovariance& forward) {
+  PosAttCovariance b = posAttBlock(forward);
+  b.topLeftCorner<3, 3>() = ps.topLeftCorner<3, 3>();
+  b.block<3, 2>(0, 3) = ps.block<3, 2>(0, 6);
+  b.block<2, 3>(3, 0) = ps.block<2, 3>(6, 0);
+  b.block<2, 2>(3, 3) = ps.block<2, 2>(6, 6);
+  return b;
+}
+
 ErrorVector scatter(const KeptVector& v) {
   ErrorVector full = ErrorVector::Zero();
   full.head<kKept>() = v;
@@ -42,12 +53,12 @@ std::vector<SmoothedEpoch> RtsSmoother::smooth() const {
   if (n == 0) return out;
   // Backward over the epochs: error just after each epoch's injection and its variances.
   std::vector<ErrorVector> e(n), var(n);
-  std::vector<double> cov_ne(n);  // kept states keep their order, so north and east are kept 0 and 1
+  std::vector<PositionUncertainty> pos(n);
   KeptMatrix ps_next = keptBlock(records_[n - 1].P_post);
   KeptVector e_next = KeptVector::Zero();
   e[n - 1].setZero();
   var[n - 1] = records_[n - 1].P_post.diagonal();
-  cov_ne[n - 1] = records_[n - 1].P_post(0, 1);
+  pos[n - 1] = positionUncertainty(posAttBlock(records_[n - 1].P_post), records_[n - 1].r_n_m);
   for (std::size_t k = n - 1; k-- > 0;) {
     const FilterRecord& next = records_[k + 1];  // holds the propagation k -> k+1
     const ErrorCovariance& p = records_[k].P_post;
@@ -61,7 +72,7 @@ std::vector<SmoothedEpoch> RtsSmoother::smooth() const {
     const KeptMatrix ps = keptBlock(p) + a * (ps_next - p_pred) * a.transpose();
     e[k] = scatter(ek);
     var[k] = p.diagonal();  // the held states keep their forward variance
-    cov_ne[k] = ps(0, 1);
+    pos[k] = positionUncertainty(smoothedPosAtt(ps, p), records_[k].r_n_m);
     const ErrorVector vs = scatter(ps.diagonal());
     for (int i = 0; i < es::kStates; ++i)
       if (headingHeld()(i) != 0.0) var[k](i) = vs(i);
@@ -76,14 +87,16 @@ std::vector<SmoothedEpoch> RtsSmoother::smooth() const {
       if (j == m || k == 0) {
         out[o].error = e[k];
         out[o].sigma = var[k].cwiseMax(0.0).cwiseSqrt();
-        out[o].cov_ne_m2 = cov_ne[k];
+        out[o].position = pos[k];
         continue;
       }
       const double w = static_cast<double>(j) / static_cast<double>(m);
       const ErrorVector before = e[k] + records_[k].dx_injected;
       out[o].error = (1.0 - w) * e[k - 1] + w * before;
       out[o].sigma = ((1.0 - w) * var[k - 1] + w * var[k]).cwiseMax(0.0).cwiseSqrt();
-      out[o].cov_ne_m2 = (1.0 - w) * cov_ne[k - 1] + w * cov_ne[k];
+      out[o].position.sigma_ned_m =
+          ((1.0 - w) * pos[k - 1].sigma_ned_m.cwiseAbs2() + w * pos[k].sigma_ned_m.cwiseAbs2()).cwiseSqrt();
+      out[o].position.cov_ne_m2 = (1.0 - w) * pos[k - 1].cov_ne_m2 + w * pos[k].cov_ne_m2;
     }
   }
   return out;

@@ -20,7 +20,7 @@ namespace sd {
 struct SmoothedEpoch {
   ErrorVector error = ErrorVector::Zero();  // apply with applyCorrection (and add the sensor parts)
   ErrorVector sigma = ErrorVector::Zero();  // smoothed 1-sigma of each error state
-  double cov_ne_m2 = 0.0;                   // smoothed covariance of the north and east position errors
+  PositionUncertainty position;             // smoothed, in NED about the estimate (positionUncertainty)
 };
 
 class RtsSmoother {

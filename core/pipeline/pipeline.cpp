@@ -35,7 +35,8 @@ PipelineOptions normalized(PipelineOptions o) {
 Pipeline::Pipeline(const PipelineOptions& options)
     : options_(normalized(options)),
       strapdown_(options_.strapdown, options_.initial),
-      filter_(options_.aiding_options, provisionalNoise(options_), options_.initial_sigma, holdHeight(options_)),
+      filter_(options_.aiding_options, provisionalNoise(options_), options_.initial_sigma, options_.initial.position(),
+              holdHeight(options_)),
       residual_(options_.residual) {
   start_time_s_ = options_.initial.time_s;
   const bool need_rest = options_.detector_from_rest || (options_.aiding != AidingMode::None && !options_.noise);
@@ -77,8 +78,9 @@ void Pipeline::finishRest() {
 
 void Pipeline::fillSigmas() {
   const ErrorCovariance& p = filter_.covariance();
-  out_.sigma_pos_ned_m = p.diagonal().head<3>().cwiseMax(0.0).cwiseSqrt();
-  out_.corr_ne = correlation(p(0, 1), out_.sigma_pos_ned_m.x(), out_.sigma_pos_ned_m.y());
+  const PositionUncertainty u = positionUncertainty(posAttBlock(p), filter_.lastRecord().r_n_m);
+  out_.sigma_pos_ned_m = u.sigma_ned_m;
+  out_.corr_ne = correlation(u.cov_ne_m2, out_.sigma_pos_ned_m.x(), out_.sigma_pos_ned_m.y());
   out_.sigma_yaw_rad = std::sqrt(std::max(p(8, 8), 0.0));
 }
 
@@ -201,11 +203,11 @@ bool Pipeline::smooth(std::vector<PipelineOutput>& outputs) const {
   earth.meridian_radius_m = r.meridian_m;
   earth.prime_vertical_radius_m = r.prime_vertical_m;
   for (std::size_t k = 0; k < outputs.size(); ++k) {
-    applyCorrection(outputs[k].nav, sm[k].error, earth);
+    applyCorrection(outputs[k].nav, sm[k].error, earth, filter_.origin());
     outputs[k].gyro_bias_rad_s += sm[k].error.segment<3>(es::kGyroBias);
     outputs[k].accel_bias_m_s2 += sm[k].error.segment<3>(es::kAccelBias);
-    outputs[k].sigma_pos_ned_m = sm[k].sigma.head<3>();
-    outputs[k].corr_ne = correlation(sm[k].cov_ne_m2, outputs[k].sigma_pos_ned_m.x(), outputs[k].sigma_pos_ned_m.y());
+    outputs[k].sigma_pos_ned_m = sm[k].position.sigma_ned_m;
+    outputs[k].corr_ne = correlation(sm[k].position.cov_ne_m2, outputs[k].sigma_pos_ned_m.x(), outputs[k].sigma_pos_ned_m.y());
     outputs[k].sigma_yaw_rad = sm[k].sigma(8);
   }
   return true;

@@ -9,7 +9,8 @@
 // of time steps inside the band is printed: a perfectly consistent filter would have 95 %, and the
 // regression guards on it hold for the default 20 seeds (deterministic). STRAPDOWN_NEES_SEEDS=100 runs
 // more seeds for a report (docs/aiding.md); the guards are then skipped, a narrower band being a
-// different test, and the zupt+nhc run fails its mean there (2.82 against the band's 2.41).
+// different test. On 100 seeds the rectangle runs are 90 % (zupt+nhc) and 96 % (zupt) inside, and the
+// seed's push is conservative (mean 1.44 against the band's 1.63).
 
 #include <gtest/gtest.h>
 
@@ -31,7 +32,7 @@ const bool kGuards = kSeeds == kDefaultSeeds;
 struct Nees {
   test::Consistency horizontal, yaw;
   // Final horizontal error per unit of the z gyro scale factor [m]: the truth's (least squares over the
-  // seeds of error against the drawn scale factor) and the filter's (P(r, dK_zz) / P(dK_zz), mean).
+  // seeds of error against the drawn scale factor) and the filter's (Cov(dr, dK_zz) / P(dK_zz), mean).
   Eigen::Vector2d scale_truth_m = Eigen::Vector2d::Zero(), scale_filter_m = Eigen::Vector2d::Zero();
 };
 
@@ -46,8 +47,10 @@ Nees runNees(test::ZuptConfig c) {
     const double s = r.drawn_gyro_scale_z;
     sum_es += r.err_ne_m.back() * s;
     sum_ss += s * s;
-    const int k = es::kGyroScale + 8;  // dK(2, 2)
-    gain += Eigen::Vector2d(r.final_P(0, k), r.final_P(1, k)) / (r.final_P(k, k) * kSeeds);
+    const int k = es::kGyroScale + 8;  // dK(2, 2); Cov(dr, dK_zz) with dr = e_r + [r x] phi
+    const Eigen::Vector3d cov_dr_k =
+        r.final_P.block<3, 1>(es::kPos, k) + skew(r.final_r_n_m) * r.final_P.block<3, 1>(es::kAtt, k);
+    gain += cov_dr_k.head<2>() / (r.final_P(k, k) * kSeeds);
     h.push_back(std::move(r.nees_horizontal));
     y.push_back(std::move(r.nees_yaw));
   }
@@ -77,12 +80,13 @@ TEST(ZuptConsistency, RectangleLoopWithNonHolonomicConstraint) {
   EXPECT_GE(n.yaw.mean, n.yaw.lower);
   EXPECT_LE(n.yaw.mean, n.yaw.upper);
   EXPECT_GE(n.yaw.inside, 0.9);
-  // Regression guard for the rotated-frame velocity error (deterministic seeds): 91 % of the steps
-  // inside, 5 % above; 69 % and 9 % with the classic velocity error, whose NHC updates acted on a
-  // velocity-attitude covariance built from the estimated specific force.
+  // Regression guard (deterministic seeds): 97 % of the steps inside, none above. With the classic
+  // position error and first-order reporting 91 % and 5 % above (on 100 seeds 41 % and 56 %); with the
+  // classic velocity error too, whose NHC updates acted on a velocity-attitude covariance built from
+  // the estimated specific force, 69 % and 9 %.
   if (kGuards) {
-    EXPECT_GE(n.horizontal.inside, 0.85);
-    EXPECT_LE(n.horizontal.above, 0.08);
+    EXPECT_GE(n.horizontal.inside, 0.92);
+    EXPECT_LE(n.horizontal.above, 0.02);
   }
 }
 
@@ -106,16 +110,17 @@ TEST(ZuptConsistency, RectangleLoopZuptOnlyWithPresetNoise) {
   // "saw" heading through [f_n x] built from the estimated specific force (at stops and in the turns on
   // the spot, where it is only tilt and bias error), the ZUPTs wiped the filter's to (3, -3) m while the
   // truth's was (47, -194) m: a position sigma too large for the error it carried (NEES inside 58 % of
-  // the time). With the rotated-frame velocity error it is (86, -168) m against the truth's
-  // (104, -151) m. The truth's regression over 20 seeds has a 1-sigma of ~35 m per axis (1 m of other
+  // the time). With the rotated-frame errors it is (73, -151) m against the truth's (101, -169) m.
+  // The truth's regression over 20 seeds has a 1-sigma of ~35 m per axis (1 m of other
   // errors / sqrt(sum of squared draws) = 0.03), so a third of its length is a bound the filter passes
   // with margin and the old one failed by 20x.
   EXPECT_GE(n.scale_filter_m.norm(), n.scale_truth_m.norm() / 3.0);
   EXPECT_GT(n.scale_filter_m.dot(n.scale_truth_m), 0.0);
-  // Regression guard (deterministic seeds): 97 % of the steps inside, none above; 85 % with the classic
-  // velocity error and its heading column zeroed at stops, 58 % before that.
+  // Regression guard (deterministic seeds): 92 % of the steps inside, none above (on 100 seeds 96 %
+  // and 1 %; 78 % and 19 % with the classic position error and first-order reporting). 85 % with the
+  // classic velocity error and its heading column zeroed at stops, 58 % before that.
   if (kGuards) {
-    EXPECT_GE(n.horizontal.inside, 0.92);
+    EXPECT_GE(n.horizontal.inside, 0.88);
     EXPECT_LE(n.horizontal.above, 0.02);
   }
 }
@@ -124,7 +129,7 @@ TEST(ZuptConsistency, SeedPushIsNeverOverConfident) {
   // The seed's push: errors of a centimetre. The filter is conservative here (its ZUPT noise lets the
   // position wander at rest, where the simulated cart is exactly still), so the assertion is one-sided:
   // never above the band (over-confidence is what misleads an operator), and not more than 2x
-  // conservative in variance. Guard: 72 % of the steps inside; 58 % (rest noise) and 30 % (preset)
+  // conservative in variance. Guard: 70 % of the steps inside; 58 % (rest noise) and 30 % (preset)
   // when the seeds started with no position or velocity error while the filter's prior said 1 mm and
   // 1 cm/s, which made the whole start-of-run rest look conservative.
   for (const bool preset : {false, true}) {
@@ -140,4 +145,27 @@ TEST(ZuptConsistency, SeedPushIsNeverOverConfident) {
       EXPECT_GE(n.horizontal.inside, 0.65);
     }
   }
+}
+
+TEST(ZuptConsistency, AnInitialHeadingErrorTurnsTheSolutionAboutTheStart) {
+  // A pure initial heading error of 14 deg (1 sigma), scale factors drawn at 1e-4 so nothing else
+  // turns the track: the truth is the solution turned about the start by the drawn error, which the
+  // rotated-frame position error describes exactly and the reported covariance takes through the
+  // rotation exactly (positionUncertainty). With the classic position error the ZUPTs moved the
+  // position along each leg and left its heading sensitivity behind; with first-order reporting the
+  // banana's radial spread was missing: mean 3.06, 48 % of the steps above the band.
+  test::ZuptConfig c;
+  c.scenario = "rectangle";
+  c.aiding = AidingMode::Zupt;
+  c.preset_noise = true;
+  ImuNoise noise = sim::noiseFromModel(*sim::imuPreset("imu300cc"));
+  noise.gyro_scale_misalignment = 1e-4;
+  c.noise_override = noise;
+  c.yaw_sigma_rad = units::degToRad(14.3);
+  const Nees n = runNees(c);
+  print("rectangle zupt, initial heading sigma 14 deg", n);
+  EXPECT_GE(n.horizontal.mean, n.horizontal.lower);
+  EXPECT_LE(n.horizontal.mean, n.horizontal.upper);
+  EXPECT_LE(n.horizontal.above, 0.02);
+  EXPECT_GE(n.yaw.inside, 0.9);
 }

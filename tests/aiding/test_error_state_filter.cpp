@@ -98,3 +98,45 @@ TEST(ErrorStateFilter, HeadingSigmaGrowsWithTheTurnedAngle) {
   // ZARU may tighten heading through the z gyro bias: a little, not the collapse ZUPT/NHC would cause.
   EXPECT_LT(units::radToDeg(worst_drop), 0.5);
 }
+
+TEST(ErrorStateFilter, PositionUncertaintyTakesHeadingThroughExactly) {
+  // The reported horizontal covariance is the second moment of e = r_est - exp(phi) (r_est - e_r) for
+  // phi_z ~ N(0, s^2) and e_r ~ N(0, P_rr) (the filter's error definition), at a heading sigma of
+  // 15 deg, 10 m from the origin. Monte Carlo with 400k draws: the sampling error of a variance is
+  // sqrt(2 / N) = 0.2 % for a Gaussian; the banana's tails are heavier, so 1.5 % is the tolerance.
+  const Eigen::Vector3d r_n_m(8.0, 6.0, 0.0);
+  PosAttCovariance p = PosAttCovariance::Zero();
+  p.topLeftCorner<3, 3>() << 0.04, 0.01, 0.0, 0.01, 0.02, 0.0, 0.0, 0.0, 0.01;
+  const double s = units::degToRad(15.0);
+  p(5, 5) = s * s;
+  const PositionUncertainty u = positionUncertainty(p, r_n_m);
+
+  sim::NormalRng rng(7, 1);
+  const Eigen::LLT<Eigen::Matrix2d> chol(p.topLeftCorner<2, 2>());
+  Eigen::Matrix2d mse = Eigen::Matrix2d::Zero();
+  const int n = 400000;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d e_r = chol.matrixL() * Eigen::Vector2d(rng.next(), rng.next());
+    const Eigen::Matrix3d turn = dcmFromRotationVector(Eigen::Vector3d(0.0, 0.0, s * rng.next()));
+    const Eigen::Vector3d r_true = turn * (r_n_m - Eigen::Vector3d(e_r.x(), e_r.y(), 0.0));
+    const Eigen::Vector2d e = (r_n_m - r_true).head<2>();
+    mse += e * e.transpose() / n;
+  }
+  EXPECT_NEAR(u.sigma_ned_m.x() * u.sigma_ned_m.x(), mse(0, 0), 0.015 * mse(0, 0));
+  EXPECT_NEAR(u.sigma_ned_m.y() * u.sigma_ned_m.y(), mse(1, 1), 0.015 * mse(1, 1));
+  EXPECT_NEAR(u.cov_ne_m2, mse(0, 1), 0.015 * std::sqrt(mse(0, 0) * mse(1, 1)));
+  // The first-order covariance misses the radial spread: along r (the minor axis) it is well short.
+  const Eigen::Vector2d radial = r_n_m.head<2>().normalized();
+  Eigen::Matrix2d linear = p.topLeftCorner<2, 2>() + s * s * Eigen::Vector2d(-r_n_m.y(), r_n_m.x()) *
+                                                          Eigen::Vector2d(-r_n_m.y(), r_n_m.x()).transpose();
+  Eigen::Matrix2d reported;
+  reported << u.sigma_ned_m.x() * u.sigma_ned_m.x(), u.cov_ne_m2, u.cov_ne_m2, u.sigma_ned_m.y() * u.sigma_ned_m.y();
+  std::printf("radial variance: Monte Carlo %.4f, reported %.4f, first order %.4f m^2\n", radial.dot(mse * radial),
+              radial.dot(reported * radial), radial.dot(linear * radial));
+  EXPECT_LT(radial.dot(linear * radial), 0.8 * radial.dot(mse * radial));
+  // At a small heading sigma it is the first-order covariance.
+  p(5, 5) = 1e-8;
+  const PositionUncertainty small = positionUncertainty(p, r_n_m);
+  EXPECT_NEAR(small.sigma_ned_m.x(), std::sqrt(0.04 + 1e-8 * 36.0), 1e-9);
+  EXPECT_NEAR(small.cov_ne_m2, 0.01 - 1e-8 * 48.0, 1e-9);
+}

@@ -49,6 +49,7 @@ struct ZuptRun {
   std::vector<Eigen::Vector3d> cov_ne_m2;
   std::vector<char> truth_still;
   ErrorCovariance final_P;  // the filter's covariance at the end of the run
+  Eigen::Vector3d final_r_n_m = Eigen::Vector3d::Zero();  // and its position from the origin (dr = e_r + [r x] phi)
   double drawn_gyro_scale_z = 0.0;  // the Monte-Carlo z scale factor of the truth (monte_carlo only)
 };
 
@@ -189,6 +190,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   ZuptRun r;
   r.samples = outputs.size();
   r.final_P = pipeline.filter().covariance();
+  r.final_r_n_m = pipeline.filter().lastRecord().r_n_m;
   r.drawn_gyro_scale_z = model->gyro.scale_factor(2);
   double nees_sum = 0.0;
   double moving = 0, still = 0, creeping = 0;
