@@ -223,7 +223,9 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
   dx_.setZero();
   bool measured = false;
   bool stationary = acc_all_zupt_;
-  const double r_zupt = options_.zupt_sigma_m_s * options_.zupt_sigma_m_s;
+  const double onset = options_.zupt_onset_sigma_m_s;
+  const double r_zupt = options_.zupt_sigma_m_s * options_.zupt_sigma_m_s +
+                        onset * onset * std::exp(-2.0 * stop_time_s_ / options_.zupt_onset_time_s);
   if (stationary && options_.zupt) {
     const Eigen::Matrix3d s_zupt = P_.block<3, 3>(kVel, kVel) + r_zupt * Eigen::Matrix3d::Identity();
     if (nav.vel_n_m_s.dot(s_zupt.ldlt().solve(nav.vel_n_m_s)) >= options_.zupt_gate_chi2) {
@@ -231,6 +233,7 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
       stationary = false;  // a rejected stop gets no ZARU either
     }
   }
+  stop_time_s_ = stationary ? stop_time_s_ + acc_dt_s_ : 0.0;  // a rejected stop starts over
   if (stationary && options_.zupt) {
     for (int i = 0; i < 3; ++i) scalarUpdate(unitRow(kVel + i), nav.vel_n_m_s(i), r_zupt, &headingHeld());
     measured = true;

@@ -63,7 +63,15 @@ struct AidingOptions {
   bool zaru = true;          // angular rate = earth rate while stationary
   bool nhc = false;          // body lateral and vertical velocity = 0 while moving (wheeled carts)
   bool height_hold = false;  // height = start height (level floor)
-  double zupt_sigma_m_s = 0.003;
+  // ZUPT noise: sigma^2 = zupt_sigma^2 + onset^2 exp(-2 t / onset_time), t the time since the stop
+  // began. The detector calls a stop while the cart may still creep at a few mm/s (it cannot see that
+  // through the IMU's noise): on the rectangle, 20 seeds, the true speed at the ZUPTs has an RMS of
+  // 4.1, 1.9 and 0.6 mm/s in the stops' first three 0.1 s, i.e. 6.8 mm/s e^(-t / 0.1 s); one creep
+  // spans ~10 epochs, so its per-epoch sigma is sqrt(10) larger, 20 mm/s. A settled stop is still;
+  // the floor only keeps the updates from being taken as exact.
+  double zupt_sigma_m_s = 0.0003;
+  double zupt_onset_sigma_m_s = 0.02;
+  double zupt_onset_time_s = 0.1;
   double nhc_sigma_m_s = 0.05;
   double height_sigma_m = 0.01;
   // ZARU noise: the gyro white noise over the epoch plus this floor for unmodelled motion.
@@ -159,6 +167,7 @@ class ErrorStateFilter {
   FilterRecord record_;
   bool corrected_ = false;
   std::uint64_t rejected_zupts_ = 0;
+  double stop_time_s_ = 0.0;  // time since the current run of ZUPT epochs began
 
   // The epoch being accumulated.
   double acc_dt_s_ = 0.0;

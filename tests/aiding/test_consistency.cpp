@@ -9,8 +9,8 @@
 // of time steps inside the band is printed: a perfectly consistent filter would have 95 %, and the
 // regression guards on it hold for the default 20 seeds (deterministic). STRAPDOWN_NEES_SEEDS=100 runs
 // more seeds for a report (docs/aiding.md); the guards are then skipped, a narrower band being a
-// different test. On 100 seeds the rectangle runs are 90 % (zupt+nhc) and 96 % (zupt) inside, and the
-// seed's push is conservative (mean 1.44 against the band's 1.63).
+// different test. On 100 seeds: rectangle zupt+nhc 98 %, zupt 97 %, seed_push 92 % (rest noise) and
+// 98 % (preset) inside, and never more than 2 % above.
 
 #include <gtest/gtest.h>
 
@@ -80,12 +80,14 @@ TEST(ZuptConsistency, RectangleLoopWithNonHolonomicConstraint) {
   EXPECT_GE(n.yaw.mean, n.yaw.lower);
   EXPECT_LE(n.yaw.mean, n.yaw.upper);
   EXPECT_GE(n.yaw.inside, 0.9);
-  // Regression guard (deterministic seeds): 97 % of the steps inside, none above. With the classic
-  // position error and first-order reporting 91 % and 5 % above (on 100 seeds 41 % and 56 %); with the
-  // classic velocity error too, whose NHC updates acted on a velocity-attitude covariance built from
-  // the estimated specific force, 69 % and 9 %.
+  // Regression guard (deterministic seeds): 88 % of the steps inside, 12 % below (these 20 seeds drew
+  // small z scale factors), none above; on 100 seeds 98 % inside. With a constant 3 mm/s ZUPT noise
+  // (no creep at a stop's onset) 97 % here but 8 % above on 100 seeds; with the classic position error
+  // and first-order reporting too 91 % and 5 % above (on 100 seeds 41 % and 56 %); with the classic
+  // velocity error as well, whose NHC updates acted on a velocity-attitude covariance built from the
+  // estimated specific force, 69 % and 9 %.
   if (kGuards) {
-    EXPECT_GE(n.horizontal.inside, 0.92);
+    EXPECT_GE(n.horizontal.inside, 0.85);
     EXPECT_LE(n.horizontal.above, 0.02);
   }
 }
@@ -116,8 +118,8 @@ TEST(ZuptConsistency, RectangleLoopZuptOnlyWithPresetNoise) {
   // with margin and the old one failed by 20x.
   EXPECT_GE(n.scale_filter_m.norm(), n.scale_truth_m.norm() / 3.0);
   EXPECT_GT(n.scale_filter_m.dot(n.scale_truth_m), 0.0);
-  // Regression guard (deterministic seeds): 92 % of the steps inside, none above (on 100 seeds 96 %
-  // and 1 %; 78 % and 19 % with the classic position error and first-order reporting). 85 % with the
+  // Regression guard (deterministic seeds): 96 % of the steps inside, none above (on 100 seeds 97 %
+  // and 2 %; 78 % and 19 % with the classic position error and first-order reporting). 85 % with the
   // classic velocity error and its heading column zeroed at stops, 58 % before that.
   if (kGuards) {
     EXPECT_GE(n.horizontal.inside, 0.88);
@@ -126,12 +128,12 @@ TEST(ZuptConsistency, RectangleLoopZuptOnlyWithPresetNoise) {
 }
 
 TEST(ZuptConsistency, SeedPushIsNeverOverConfident) {
-  // The seed's push: errors of a centimetre. The filter is conservative here (its ZUPT noise lets the
-  // position wander at rest, where the simulated cart is exactly still), so the assertion is one-sided:
-  // never above the band (over-confidence is what misleads an operator), and not more than 2x
-  // conservative in variance. Guard: 70 % of the steps inside; 58 % (rest noise) and 30 % (preset)
-  // when the seeds started with no position or velocity error while the filter's prior said 1 mm and
-  // 1 cm/s, which made the whole start-of-run rest look conservative.
+  // The seed's push: errors of a centimetre, crisp stops (the cart does not creep into them). Never
+  // above the band (over-confidence is what misleads an operator), not more than 2x conservative in
+  // variance. Guard: 97 % (rest noise) and 100 % (preset) of the steps inside. With a constant 3 mm/s
+  // ZUPT noise 70 %: the position wandered at rest in the filter, not in the truth (a stopped cart is
+  // still); 58 % and 30 % when the seeds also started exact while the filter's prior said 1 mm and
+  // 1 cm/s.
   for (const bool preset : {false, true}) {
     test::ZuptConfig c;
     c.scenario = "seed_push";
@@ -142,7 +144,7 @@ TEST(ZuptConsistency, SeedPushIsNeverOverConfident) {
     EXPECT_GE(n.horizontal.mean, 0.5 * n.horizontal.lower);
     EXPECT_GE(n.yaw.inside, 0.9);
     if (kGuards) {
-      EXPECT_GE(n.horizontal.inside, 0.65);
+      EXPECT_GE(n.horizontal.inside, 0.9);
     }
   }
 }

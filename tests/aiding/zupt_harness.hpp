@@ -70,6 +70,7 @@ struct ZuptConfig {
   bool monte_carlo = false;
   double covariance_interval_s = AidingOptions{}.covariance_interval_s;
   double zupt_sigma = AidingOptions{}.zupt_sigma_m_s;
+  double zupt_onset_sigma = AidingOptions{}.zupt_onset_sigma_m_s;
   bool second_opinion = PipelineOptions{}.statistical_second_opinion;
   double second_opinion_hold_s = PipelineOptions{}.second_opinion_hold_s;
   std::optional<ImuNoise> noise_override;  // replaces the preset's or the rest's noise figures
@@ -146,6 +147,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   po.aiding = c.aiding;
   po.aiding_options.covariance_interval_s = c.covariance_interval_s;
   po.aiding_options.zupt_sigma_m_s = c.zupt_sigma;
+  po.aiding_options.zupt_onset_sigma_m_s = c.zupt_onset_sigma;
   po.record_for_smoothing = c.smooth;
   po.detector.kind = c.detector;
   po.statistical_second_opinion = c.second_opinion;
