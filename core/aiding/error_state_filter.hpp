@@ -190,8 +190,8 @@ ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance
 // (see the comments in the source); the smoother holds them too.
 const ErrorVector& headingHeld();
 
-// NED position of `nav` from `origin` [m], in the local (flat) form the corrections use: exact to r^2/R,
-// far below a millimetre over a cart's run.
+// NED position of `nav` from `origin` [m], in the local (flat) form the corrections use: exact to r^2/R
+// (below a millimetre over a cart's run); as the lever of [r x] phi a relative r/R even over kilometres.
 Eigen::Vector3d positionFromOrigin(const NavState& nav, const Geodetic& origin, const EpochEarth& earth);
 
 // Convert an error-state correction into a corrected navigation state (the closed-loop injection).
