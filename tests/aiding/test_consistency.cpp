@@ -66,6 +66,14 @@ void print(const char* name, const Nees& n) {
   std::printf("  final error per unit z scale factor: truth (%.0f, %.0f) m, filter (%.0f, %.0f) m\n", n.scale_truth_m.x(),
               n.scale_truth_m.y(), n.scale_filter_m.x(), n.scale_filter_m.y());
 }
+// The time means of the averaged NEES inside their bands (dof when consistent), heading nearly always.
+void expectMeansInBand(const Nees& n) {
+  EXPECT_GE(n.horizontal.mean, n.horizontal.lower);
+  EXPECT_LE(n.horizontal.mean, n.horizontal.upper);
+  EXPECT_GE(n.yaw.mean, n.yaw.lower);
+  EXPECT_LE(n.yaw.mean, n.yaw.upper);
+  EXPECT_GE(n.yaw.inside, 0.9);
+}
 }  // namespace
 
 TEST(ZuptConsistency, RectangleLoopWithNonHolonomicConstraint) {
@@ -75,11 +83,7 @@ TEST(ZuptConsistency, RectangleLoopWithNonHolonomicConstraint) {
   c.aiding = AidingMode::ZuptNhc;
   const Nees n = runNees(c);
   print("rectangle zupt+nhc", n);
-  EXPECT_GE(n.horizontal.mean, n.horizontal.lower);
-  EXPECT_LE(n.horizontal.mean, n.horizontal.upper);
-  EXPECT_GE(n.yaw.mean, n.yaw.lower);
-  EXPECT_LE(n.yaw.mean, n.yaw.upper);
-  EXPECT_GE(n.yaw.inside, 0.9);
+  expectMeansInBand(n);
   // Regression guard (deterministic seeds): 88 % of the steps inside, 12 % below (these 20 seeds drew
   // small z scale factors), none above; on 100 seeds 98 % inside. With a constant 3 mm/s ZUPT noise
   // (no creep at a stop's onset) 97 % here but 8 % above on 100 seeds; with the classic position error
@@ -101,11 +105,7 @@ TEST(ZuptConsistency, RectangleLoopZuptOnlyWithPresetNoise) {
   c.preset_noise = true;
   const Nees n = runNees(c);
   print("rectangle zupt, preset noise", n);
-  EXPECT_GE(n.horizontal.mean, n.horizontal.lower);
-  EXPECT_LE(n.horizontal.mean, n.horizontal.upper);
-  EXPECT_GE(n.yaw.mean, n.yaw.lower);
-  EXPECT_LE(n.yaw.mean, n.yaw.upper);
-  EXPECT_GE(n.yaw.inside, 0.9);
+  expectMeansInBand(n);
   // The z scale factor is never observed (heading is held), so the position error it causes must stay
   // in the covariance as a correlation with dK_zz: five laps of 90 deg right turns leave (78, -157) m
   // per unit scale factor by geometry (each lap adds sum_j j d_j x pi/2 over its sides). When velocity
@@ -166,8 +166,6 @@ TEST(ZuptConsistency, AnInitialHeadingErrorTurnsTheSolutionAboutTheStart) {
   c.yaw_sigma_rad = units::degToRad(14.3);
   const Nees n = runNees(c);
   print("rectangle zupt, initial heading sigma 14 deg", n);
-  EXPECT_GE(n.horizontal.mean, n.horizontal.lower);
-  EXPECT_LE(n.horizontal.mean, n.horizontal.upper);
+  expectMeansInBand(n);
   EXPECT_LE(n.horizontal.above, 0.02);
-  EXPECT_GE(n.yaw.inside, 0.9);
 }
