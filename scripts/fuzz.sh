@@ -6,7 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-600}"
 cmake --preset fuzz >/dev/null
-targets=(fuzz_dmu_decoder fuzz_reader_dmu fuzz_reader_gyroview fuzz_reader_csv fuzz_reader_increments fuzz_reader_auto)
+targets=(fuzz_dmu_decoder fuzz_reader_dmu fuzz_reader_gyroview fuzz_reader_csv fuzz_reader_increments fuzz_reader_auto
+         fuzz_text_stream fuzz_vectornav_sentence)
 cmake --build --preset fuzz -j 2 --target "${targets[@]}"
 for t in "${targets[@]}"; do
   corpus="build/fuzz/corpus/$t"

@@ -1,7 +1,5 @@
 #include "core/io/csv_reader.hpp"
 
-#include <cmath>
-
 #include "core/io/text_fields.hpp"
 
 namespace sd {
@@ -16,13 +14,14 @@ bool isNumber(std::string_view f) {
 }  // namespace
 
 CsvReader::CsvReader(const std::string& path, const CsvOptions& options)
-    : TextSampleReader(path, options.policy), accel_sign_(options.negate_accel ? -1.0 : 1.0) {
+    : TextSampleReader(path, options.policy) {
+  parser_.setNegateAccel(options.negate_accel);
   if (stoppedOnError()) return;
   readHeader(path, options);
   if (stoppedOnError()) return;
-  setRatesFormat(map_.rates);
+  setRatesFormat(parser_.map().rates);
   enableSignCheck(options.negate_accel, options.g_m_s2);
-  for (const auto& name : map_.ignored) warn({path, data_line_ > 1 ? data_line_ - 1 : 0, 0, "column '" + name + "' ignored"});
+  for (const auto& name : parser_.map().ignored) warn({path, data_line_ > 1 ? data_line_ - 1 : 0, 0, "column '" + name + "' ignored"});
 }
 
 // Scans the lines before the first data row for the header: the last non-comment text line, else the
@@ -80,7 +79,7 @@ void CsvReader::readHeader(const std::string& path, const CsvOptions& options) {
     stopped_on_error_ = true;
     return;
   }
-  if (!mapColumns(names, options.units, options.g_m_s2, map_, error)) {
+  if (!parser_.setColumns(names, options.units, options.g_m_s2, 0.0, error)) {
     problems_.add({path, options.columns.empty() ? at : 0, 0, (options.columns.empty() ? "" : "--columns: ") + error});
     stopped_on_error_ = true;
   }
@@ -88,52 +87,11 @@ void CsvReader::readHeader(const std::string& path, const CsvOptions& options) {
 
 TextSampleReader::Row CsvReader::parseLine(std::string_view line, ImuSample& s, std::string& reason) {
   if (lines_.lineNumber() < data_line_) return Row::Skip;
-  const std::string_view t = text::trim(line);
-  if (t.empty() || t.front() == '#') return Row::Skip;
-  std::string_view f[kMaxColumns];
-  const std::size_t n = text::splitFields(t, f, kMaxColumns);
-  if (n != map_.columns.size()) {
-    reason = "expected " + std::to_string(map_.columns.size()) + " columns as in the header, found " + std::to_string(n);
-    return Row::Bad;
+  switch (parser_.parse(text::trim(line), s, reason)) {
+    case TextLineParser::Result::Data: return Row::Data;
+    case TextLineParser::Result::Skip: return Row::Skip;
+    default: return Row::Bad;
   }
-  auto number = [&](int c, double& v, bool allow_nan) {
-    const auto st = text::parseDouble(f[c], v);
-    if (st == text::NumberStatus::Ok || (allow_nan && st == text::NumberStatus::NotFinite && std::isnan(v))) {
-      v *= map_.columns[static_cast<std::size_t>(c)].to_si;
-      return true;
-    }
-    reason = "column " + std::to_string(c + 1) +
-             (st == text::NumberStatus::NotFinite ? ": non-finite value '" : ": not a number: '") + std::string(f[c]) +
-             "'";
-    return false;
-  };
-  double v[7];
-  if (!number(map_.time, v[0], false)) return Row::Bad;
-  for (int i = 0; i < 3; ++i) {
-    if (!number(map_.angular[static_cast<std::size_t>(i)], v[1 + i], false)) return Row::Bad;
-  }
-  for (int i = 0; i < 3; ++i) {
-    if (!number(map_.linear[static_cast<std::size_t>(i)], v[4 + i], false)) return Row::Bad;
-  }
-  s.time_s = v[0];
-  const Eigen::Vector3d ang(v[1], v[2], v[3]), lin = accel_sign_ * Eigen::Vector3d(v[4], v[5], v[6]);
-  if (map_.rates) {
-    s.gyro_rad_s = ang;
-    s.accel_m_s2 = lin;
-  } else {
-    s.dtheta_rad = ang;
-    s.dvel_m_s = lin;
-  }
-  if (map_.temperature >= 0 && !number(map_.temperature, s.temperature_c, true)) return Row::Bad;
-  if (map_.flags >= 0) {
-    double fl = 0;
-    if (!number(map_.flags, fl, false)) return Row::Bad;
-    // Only the event flags travel through a file; rates/raw validity is the reader's to say.
-    constexpr std::uint32_t kEvents = sample_flags::kGap | sample_flags::kChecksumRecovered |
-                                      sample_flags::kOutOfOrder | sample_flags::kHostTime;
-    s.flags = fl >= 0 && fl < 4294967296.0 ? static_cast<std::uint32_t>(fl) & kEvents : 0;
-  }
-  return Row::Data;
 }
 
 }  // namespace sd

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/io/csv_columns.hpp"
+#include "core/io/text_line_parser.hpp"
 #include "core/io/text_sample_reader.hpp"
 #include "core/nav/units.hpp"
 
@@ -24,7 +25,7 @@ struct CsvOptions {
 class CsvReader : public TextSampleReader {
  public:
   CsvReader(const std::string& path, const CsvOptions& options);
-  const ColumnMap& columns() const { return map_; }
+  const ColumnMap& columns() const { return parser_.map(); }
 
  protected:
   Row parseLine(std::string_view line, ImuSample& s, std::string& reason) override;
@@ -32,9 +33,8 @@ class CsvReader : public TextSampleReader {
  private:
   void readHeader(const std::string& path, const CsvOptions& options);
 
-  ColumnMap map_;
+  TextLineParser parser_;  // the row parsing the live text source shares
   std::uint64_t data_line_ = 0;  // first data line (1-based)
-  double accel_sign_;
 };
 
 }  // namespace sd

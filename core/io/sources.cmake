@@ -15,6 +15,9 @@ list(APPEND STRAPDOWN_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/gyroview_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/csv_columns.cpp
   ${CMAKE_CURRENT_LIST_DIR}/csv_reader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/text_line_parser.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/text_stream_decoder.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vectornav.cpp
   ${CMAKE_CURRENT_LIST_DIR}/file_sample_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/csv_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/gyroview_writer.cpp

@@ -1,8 +1,5 @@
 #include "core/io/text_sample_reader.hpp"
 
-#include <cmath>
-#include <cstdio>
-
 namespace sd {
 
 TextSampleReader::TextSampleReader(const std::string& path, ErrorPolicy policy) : lines_(path) {
@@ -27,16 +24,11 @@ bool TextSampleReader::readRow(Row_& r) {
       if (!problem(reason)) return false;
       continue;
     }
-    if (started_ && !(s.time_s > last_time_s_)) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%s %.9g s after %.9g s",
-                    s.time_s == last_time_s_ ? "duplicate time" : "time goes backwards to", s.time_s, last_time_s_);
-      if (!problem(buf)) return false;
+    std::string why;
+    if (!sequencer_.accept(s, why)) {
+      if (!problem(why)) return false;
       continue;
     }
-    s.dt_s = started_ ? s.time_s - last_time_s_ : 0.0;
-    last_time_s_ = s.time_s;
-    started_ = true;
     r.line = lines_.lineNumber();
     r.offset = lines_.lineOffset();
     return true;
@@ -46,25 +38,9 @@ bool TextSampleReader::readRow(Row_& r) {
 
 void TextSampleReader::finish(Row_& r) {
   ImuSample& s = r.s;
-  // A step above 1.5 nominal intervals means missing rows: keep the sample (its interval spans the
-  // gap), flag it, and say so. The nominal interval follows slow rate changes (5 % per row).
-  if (nominal_dt_s_ > 0.0 && s.dt_s > 1.5 * nominal_dt_s_) {
-    s.flags |= sample_flags::kGap;
-    char buf[160];
-    // In double: a wild time (1e300 s) must not overflow an integer (found by fuzz_reader_gyroview).
-    std::snprintf(buf, sizeof buf, "gap of %.6g s before this row (about %.6g samples missing)", s.dt_s,
-                  std::round(s.dt_s / nominal_dt_s_) - 1.0);
-    warn({source_name_, r.line, r.offset, buf});
-  } else if (s.dt_s > 0.0) {
-    nominal_dt_s_ = nominal_dt_s_ > 0.0 ? 0.95 * nominal_dt_s_ + 0.05 * s.dt_s : s.dt_s;
-  }
-  const std::uint32_t keep = s.flags;
-  if (rates_) {
-    rateToIncrement(s);
-  } else {
-    incrementToRate(s);
-  }
-  s.flags |= keep;
+  std::string gap;
+  sequencer_.finish(s, rates_, gap);
+  if (!gap.empty()) warn({source_name_, r.line, r.offset, gap});
   std::string warning;
   if (sign_check_ && sign_check_->add(s, warning)) warn({source_name_, r.line, r.offset, warning});
 }

@@ -1,7 +1,7 @@
 #pragma once
 // What every row-per-sample text reader shares (GyroView, delimited text): the streaming line loop,
-// rejection of non-monotonic or duplicate time, the first row's interval (taken equal to the second's),
-// gap flags, the rate <-> increment rule and the sign-convention check. Subclasses parse one line.
+// the first row's interval (taken equal to the second's), the time rules of RowSequencer (time order,
+// gap flags, the rate <-> increment rule) and the sign-convention check. Subclasses parse one line.
 
 #include <cstdint>
 #include <optional>
@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/io/line_reader.hpp"
+#include "core/io/row_sequencer.hpp"
 #include "core/io/sample_reader.hpp"
 #include "core/io/sign_check.hpp"
 
@@ -42,8 +43,8 @@ class TextSampleReader : public SampleReader {
   bool rates_ = true;
   std::optional<SignCheck> sign_check_;
   Row_ pending_;
-  bool have_pending_ = false, started_ = false;
-  double last_time_s_ = 0.0, nominal_dt_s_ = 0.0;
+  bool have_pending_ = false;
+  RowSequencer sequencer_;  // time order, intervals, gaps: shared with the live text source
 };
 
 }  // namespace sd
