@@ -1,6 +1,9 @@
 // Live pipeline figures (docs/live.md):
 //  - BM_LatencySerial207Hz: a pseudo-terminal DMU streaming at 207 Hz into the worker; latency from a
 //    sample's bytes being read to its batch arriving on the UI thread, p50 / p99 / max (target p99 <= 50 ms).
+//  - BM_LatencyText400Hz / BM_LatencyTextUdp400Hz: a text-line device printing 400 lines/s (~75 bytes
+//    each, 30 kB/s: a 460800-baud link) on a pseudo-terminal or to a UDP loopback port; latency from a
+//    line being read to its batch arriving on the UI thread (target p99 <= 50 ms).
 //  - BM_PipelineStep: samples/s Pipeline::step sustains alone (no aiding).
 //  - BM_WorkerFullSpeed: samples/s through replay -> worker -> batches -> UI thread, no recording.
 //  - BM_SoakOneHour: one hour of 207 Hz data at full speed with recording: samples/s, RSS growth, losses.
@@ -11,9 +14,16 @@
 #if __has_include(<QCoreApplication>) && __has_include("core/live/live_controller.hpp")
 #include <unistd.h>
 
+#include <pty.h>
+#include <termios.h>
+
 #include <QCoreApplication>
+#include <QUdpSocket>
 #include <algorithm>
+#include <atomic>
+#include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "core/io/run_format.hpp"
 #include "tests/live/live_test_util.hpp"
@@ -72,6 +82,116 @@ void BM_LatencySerial207Hz(benchmark::State& state) {
 }
 BENCHMARK(BM_LatencySerial207Hz)->Arg(20)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 #endif
+
+// A line device on the master side of a pty, or a UDP sender: `rate_hz` lines on an absolute schedule.
+class LineSender {
+ public:
+  LineSender(double rate_hz, int fd, quint16 udp_port) : rate_hz_(rate_hz), fd_(fd), udp_port_(udp_port) {}
+  void start() {
+    running_ = true;
+    thread_ = std::thread([this] { run(); });
+  }
+  void stop() {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+  ~LineSender() { stop(); }
+
+ private:
+  void run() {
+    QUdpSocket udp;
+    using Clock = std::chrono::steady_clock;
+    auto due = Clock::now();
+    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate_hz_));
+    std::string line = "time_s,gx,gy,gz,ax,ay,az,temp\n";
+    for (std::uint64_t k = 1; running_; ++k) {
+      char buf[160];
+      const double t = static_cast<double>(k) / rate_hz_;
+      std::snprintf(buf, sizeof buf, "%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.2f\n", t, 0.01 * std::sin(t), 0.002, 0.02,
+                    0.3 * std::sin(0.5 * t), 0.01, -9.80665, 25.0);
+      line += buf;
+      if (udp_port_ != 0) {
+        udp.writeDatagram(line.data(), static_cast<qint64>(line.size()), QHostAddress::LocalHost, udp_port_);
+      } else if (::write(fd_, line.data(), line.size()) < 0) {
+        // the host is not reading: a real line would lose these bytes too
+      }
+      line.clear();
+      due += period;
+      std::this_thread::sleep_until(due);
+    }
+  }
+  double rate_hz_;
+  int fd_;
+  quint16 udp_port_;
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+void runTextLatency(benchmark::State& state, bool udp) {
+  const double seconds = static_cast<double>(state.range(0));
+  constexpr double kRateHz = 400.0;
+  std::vector<double> latency_ms;
+  std::uint64_t bad = 0;
+  for (auto _ : state) {
+    int master = -1, slave = -1;
+    std::string link;
+    quint16 port = 0;
+    if (udp) {
+      QUdpSocket probe;
+      probe.bind(QHostAddress::LocalHost, 0);
+      port = probe.localPort();
+    } else {
+      if (::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) {
+        state.SkipWithError("openpty failed");
+        return;
+      }
+      termios t{};
+      ::tcgetattr(slave, &t);
+      ::cfmakeraw(&t);
+      ::tcsetattr(slave, TCSANOW, &t);
+      link = sd::test::scratchPath("bench-text");
+      std::error_code ec;
+      std::filesystem::remove(link, ec);
+      std::filesystem::create_symlink(::ttyname(slave), link, ec);
+    }
+    LiveController c;
+    std::size_t samples = 0;
+    QObject::connect(&c, &LiveController::batchReady, &c, [&](const LiveBatchPtr& b) {
+      const std::int64_t now = sd::live::steadyNowNs();
+      for (const auto a : b->arrival_ns) latency_ms.push_back(static_cast<double>(now - a) * 1e-6);
+      samples += b->samples.size();
+      bad = b->health.bad_lines;
+    });
+    SessionRequest r;
+    r.kind = SessionRequest::Kind::Text;
+    if (udp) {
+      r.text.transport = sd::live::TextSettings::Transport::Udp;
+      r.text.udp_port = port;
+    } else {
+      r.text.port = QString::fromStdString(link);
+    }
+    c.start(r);
+    LineSender sender(kRateHz, master, port);
+    sd::test::waitFor([] { return false; }, 200);  // the socket is bound, the port open
+    sender.start();
+    const auto target = static_cast<std::size_t>(seconds * kRateHz);
+    sd::test::waitFor([&] { return samples >= target; }, static_cast<int>(seconds * 1000.0) + 5000);
+    sender.stop();
+    c.shutdown(3000);
+    if (master >= 0) ::close(master);
+    if (slave >= 0) ::close(slave);
+  }
+  state.counters["p50_ms"] = percentile(latency_ms, 0.50);
+  state.counters["p99_ms"] = percentile(latency_ms, 0.99);
+  state.counters["max_ms"] = percentile(latency_ms, 1.0);
+  state.counters["samples"] = static_cast<double>(latency_ms.size());
+  state.counters["bad_lines"] = static_cast<double>(bad);
+}
+
+void BM_LatencyText400Hz(benchmark::State& state) { runTextLatency(state, false); }
+BENCHMARK(BM_LatencyText400Hz)->Arg(20)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_LatencyTextUdp400Hz(benchmark::State& state) { runTextLatency(state, true); }
+BENCHMARK(BM_LatencyTextUdp400Hz)->Arg(20)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_PipelineStep(benchmark::State& state) {
   const std::string path = sd::test::writeMotionFile("bench-step.txt", 20000);

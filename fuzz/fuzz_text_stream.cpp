@@ -4,6 +4,7 @@
 // counted.
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "core/io/text_stream_decoder.hpp"
 
@@ -20,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!vectornav && (data[0] & 0x02)) o.columns = "gx [deg/s],gy [deg/s],gz [deg/s],ax [g],ay [g],az [g]";
   sd::TextStreamDecoder d(o);
   if (!d.ok()) return 0;
-  double host_s = 0.0, last_time = -INFINITY;
+  double host_s = 0.0, last_time = -std::numeric_limits<double>::infinity();
   sd::ImuSample s;
   std::uint64_t out = 0;
   auto drain = [&] {

@@ -15,6 +15,7 @@
 
 #include "core/calib/stationary_detector.hpp"
 #include "core/live/live_controller.hpp"
+#include "core/live/text_source.hpp"
 #include "ui/calibrate_panel.hpp"
 #include "ui/main_window.hpp"
 #include "ui/reprocess_worker.hpp"
@@ -83,9 +84,20 @@ void MainWindow::connectSerial() {
   live::SessionRequest r;
   r.kind = live::SessionRequest::Kind::Serial;
   r.serial = source_panel_->serial();
-  if (r.serial.port.isEmpty()) {
-    statusBar()->showMessage(QStringLiteral("no serial port: pick one or type its path"), 5000);
-    return;
+  if (source_panel_->textProtocol()) {
+    r.kind = live::SessionRequest::Kind::Text;
+    r.text = source_panel_->text();
+    const TextStreamDecoder check(live::textDecoderOptions(r.text));
+    if (!check.ok()) {
+      statusBar()->showMessage(QString::fromStdString(check.error()), 8000);
+      return;
+    }
+  }
+  if (r.kind == live::SessionRequest::Kind::Serial || r.text.transport == live::TextSettings::Transport::Serial) {
+    if (r.serial.port.isEmpty()) {
+      statusBar()->showMessage(QStringLiteral("no serial port: pick one or type its path"), 5000);
+      return;
+    }
   }
   r.pipeline = *options;
   last_options_ = options;
@@ -93,7 +105,8 @@ void MainWindow::connectSerial() {
   last_run_dir_ = QDir(runs_root_).filePath(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
   QDir().mkpath(runs_root_);
   r.record_dir = last_run_dir_.toStdString();
-  live_source_ = r.serial.port;
+  live_source_ = r.kind == live::SessionRequest::Kind::Text ? QString::fromStdString(live::textSourceName(r.text))
+                                                             : r.serial.port;
   startLive(r, Source::Serial);
 }
 
@@ -139,23 +152,33 @@ bool MainWindow::startEmulator(QString& error) {
     error = QStringLiteral("emulator: %1 not found or not executable").arg(cli);
     return false;
   }
+  // The emulator speaks the protocol chosen in the Source panel; over UDP the window listens first (a
+  // datagram sent before the socket is bound is gone, the header line with it).
+  const bool text = source_panel_->textProtocol();
+  const live::TextSettings ts = source_panel_->text();
+  const bool udp = text && ts.transport == live::TextSettings::Transport::Udp;
+  QStringList args{QStringLiteral("emulate"), QStringLiteral("--input"), input, QStringLiteral("--loop"),
+                   QStringLiteral("--baud"), QString::number(source_panel_->serial().baud)};
+  if (text) args << QStringLiteral("--protocol") << QString::fromStdString(ts.protocol);
+  if (udp) args << QStringLiteral("--udp") << QString::number(ts.udp_port);
   emulator_ = new QProcess(this);
   emulator_->setProcessChannelMode(QProcess::SeparateChannels);
-  connect(emulator_, &QProcess::readyReadStandardOutput, this, [this, p = emulator_] {
+  connect(emulator_, &QProcess::readyReadStandardOutput, this, [this, udp, p = emulator_] {
     if (!p->canReadLine() || p->property("connected").toBool()) return;
     const QString device = QString::fromLocal8Bit(p->readLine()).trimmed();
     p->setProperty("connected", true);
-    source_panel_->pathEdit()->setText(device);
     statusBar()->showMessage(QStringLiteral("emulator on %1").arg(device), 5000);
+    if (udp) return;  // already listening
+    source_panel_->pathEdit()->setText(device);
     connectSerial();
   });
+  if (udp) connectSerial();
   connect(emulator_, &QProcess::finished, this, [this, p = emulator_](int code, QProcess::ExitStatus) {
     if (p != emulator_) return;
     const QString err = QString::fromLocal8Bit(p->readAllStandardError()).trimmed();
     if (code != 0 && !err.isEmpty()) reportError(err);
   });
-  emulator_->start(cli, {QStringLiteral("emulate"), QStringLiteral("--input"), input, QStringLiteral("--loop"),
-                         QStringLiteral("--baud"), QString::number(source_panel_->serial().baud)});
+  emulator_->start(cli, args);
   if (!emulator_->waitForStarted(3000)) {
     error = QStringLiteral("emulator: ") + emulator_->errorString();
     stopEmulator();

@@ -11,6 +11,7 @@
 #include <QSerialPortInfo>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QSpinBox>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -30,8 +31,37 @@ SourcePanel::SourcePanel(QWidget* parent) : QWidget(parent) {
   state_->setAlignment(Qt::AlignCenter);
   top->addWidget(state_);
 
-  auto* dev = new QGroupBox(QStringLiteral("Serial device"));
+  auto* dev = new QGroupBox(QStringLiteral("Device"));
   auto* form = new QFormLayout(dev);
+  device_form_ = form;
+  protocol_ = new QComboBox;
+  protocol_->addItem(QStringLiteral("Crossbow DMU"), QStringLiteral("dmu"));
+  protocol_->addItem(QStringLiteral("Text lines"), QStringLiteral("text"));
+  protocol_->addItem(QStringLiteral("VectorNav ($VNIMU, $VNYMR)"), QStringLiteral("vectornav"));
+  protocol_->setToolTip(QStringLiteral("Text lines: numbers under a header the device sends, or named by "
+                                       "Columns, as for files (docs/formats.md)"));
+  form->addRow(QStringLiteral("Protocol"), protocol_);
+  link_ = new QComboBox;
+  link_->addItem(QStringLiteral("Serial port"));
+  link_->addItem(QStringLiteral("UDP port"));
+  form->addRow(QStringLiteral("Link"), link_);
+  udp_port_ = new QSpinBox;
+  udp_port_->setRange(1, 65535);
+  udp_port_->setValue(5005);
+  udp_port_->setToolTip(QStringLiteral("the local UDP port the device sends its lines to"));
+  form->addRow(QStringLiteral("UDP port"), udp_port_);
+  columns_ = new QLineEdit;
+  columns_->setPlaceholderText(QStringLiteral("from the device's header line"));
+  columns_->setToolTip(QStringLiteral("comma-separated names with units, e.g. t_ms,gx [deg/s],gy [deg/s],gz "
+                                      "[deg/s],ax [g],ay [g],az [g]"));
+  form->addRow(QStringLiteral("Columns"), columns_);
+  sample_rate_ = new QDoubleSpinBox;
+  sample_rate_->setRange(0.0, 10000.0);
+  sample_rate_->setDecimals(1);
+  sample_rate_->setSuffix(QStringLiteral(" Hz"));
+  sample_rate_->setSpecialValueText(QStringLiteral("from the time column"));
+  sample_rate_->setToolTip(QStringLiteral("times rows without a time column; VectorNav: the unit's output rate"));
+  form->addRow(QStringLiteral("Sample rate"), sample_rate_);
   ports_ = new QComboBox;
   auto* refresh = new QPushButton(QStringLiteral("Rescan"));
   auto* port_row = new QHBoxLayout;
@@ -42,7 +72,7 @@ SourcePanel::SourcePanel(QWidget* parent) : QWidget(parent) {
   path_->setPlaceholderText(QStringLiteral("/dev/ttyUSB0 or a pty path"));
   form->addRow(QStringLiteral("Path"), path_);
   baud_ = new QComboBox;
-  for (int b : {9600, 38400, 115200}) baud_->addItem(QString::number(b), b);
+  for (int b : {9600, 38400, 57600, 115200, 230400, 460800, 921600}) baud_->addItem(QString::number(b), b);
   baud_->setCurrentIndex(1);
   form->addRow(QStringLiteral("Baud"), baud_);
   rate_range_ = new QDoubleSpinBox;
@@ -115,7 +145,15 @@ SourcePanel::SourcePanel(QWidget* parent) : QWidget(parent) {
     if (!seek_->isSliderDown()) Q_EMIT seekRequested(sliderTime(v));
   });
 
+  connect(protocol_, &QComboBox::currentIndexChanged, this, [this] {
+    // Each protocol's usual speed: the DMU's fixed 38400, text devices 115200 (the VectorNav default).
+    baud_->setCurrentIndex(baud_->findData(protocol_->currentData() == QStringLiteral("dmu") ? 38400 : 115200));
+    showProtocolRows();
+  });
+  connect(link_, &QComboBox::currentIndexChanged, this, &SourcePanel::showProtocolRows);
+
   refreshPorts();
+  showProtocolRows();
   setState(live::LinkState::Idle);
   setHealth(live::LiveHealth{});
   setReplayAvailable(false);
@@ -141,6 +179,40 @@ live::SerialSettings SourcePanel::serial() const {
   s.rate_range_deg_s = rate_range_->value();
   s.accel_range_g = accel_range_->value();
   return s;
+}
+
+bool SourcePanel::textProtocol() const { return protocol_->currentData() != QStringLiteral("dmu"); }
+
+live::TextSettings SourcePanel::text() const {
+  live::TextSettings t;
+  t.protocol = protocol_->currentData().toString().toStdString();
+  t.transport = link_->currentIndex() == 1 ? live::TextSettings::Transport::Udp : live::TextSettings::Transport::Serial;
+  t.port = serial().port;
+  t.baud = baud_->currentData().toInt();
+  t.udp_port = static_cast<quint16>(udp_port_->value());
+  t.columns = columns_->text().trimmed().toStdString();
+  t.sample_rate_hz = sample_rate_->value();
+  return t;
+}
+
+void SourcePanel::showProtocolRows() {
+  const bool text = textProtocol();
+  const bool udp = text && link_->currentIndex() == 1;
+  const bool vectornav = protocol_->currentData() == QStringLiteral("vectornav");
+  if (!text && link_->currentIndex() != 0) link_->setCurrentIndex(0);  // a DMU speaks serial only
+  device_form_->setRowVisible(link_, text);
+  device_form_->setRowVisible(udp_port_, udp);
+  device_form_->setRowVisible(columns_, text && !vectornav);
+  device_form_->setRowVisible(sample_rate_, text);
+  device_form_->setRowVisible(path_, !udp);
+  device_form_->setRowVisible(baud_, !udp);
+  device_form_->setRowVisible(rate_range_, !text);
+  device_form_->setRowVisible(accel_range_, !text);
+  for (int i = 0; i < device_form_->rowCount(); ++i) {
+    // The port list row is a layout, not a widget: hide it with the path.
+    QLayoutItem* field = device_form_->itemAt(i, QFormLayout::FieldRole);
+    if (field && field->layout() && field->layout()->indexOf(ports_) >= 0) device_form_->setRowVisible(i, !udp);
+  }
 }
 
 double SourcePanel::speed() const {
@@ -214,6 +286,8 @@ void SourcePanel::setHealth(const live::LiveHealth& h) {
   t += row(QStringLiteral("resyncs"), QString::number(h.resyncs));
   t += row(QStringLiteral("timestamp anomalies"), QString::number(h.timestamp_anomalies));
   t += row(QStringLiteral("link losses"), QString::number(h.link_losses));
+  t += row(QStringLiteral("bad lines"), QString::number(h.bad_lines));
+  t += row(QStringLiteral("gaps"), QString::number(h.gaps));
   t += QStringLiteral("</table>");
   if (!h.message.empty())
     t += QStringLiteral("<i>%1</i>").arg(QString::fromStdString(h.message).toHtmlEscaped());

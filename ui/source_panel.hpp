@@ -1,7 +1,9 @@
 #pragma once
-// The "Source" dock: where the samples come from. A serial device (port list plus a typed path, since
-// pseudo-terminals are not listed; baud; sensor ranges), the bundled emulator, or a replay of the open
-// file with play / pause / speed / seek. Always shows the session state and the link health of the
+// The "Source" dock: where the samples come from. A device (protocol: Crossbow DMU, text lines or
+// VectorNav sentences; link: a serial port, from the list or a typed path since pseudo-terminals are not
+// listed, with its baud rate, or a local UDP port; the DMU's sensor ranges; the text mapping: columns
+// and sample rate, as for files), the bundled emulator, or a replay of the open file with play / pause /
+// speed / seek. Always shows the session state and the link health of the
 // newest batch. Only widgets and signals: MainWindow turns the signals into LiveController calls.
 
 #include <QWidget>
@@ -10,10 +12,12 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
 class QSlider;
+class QSpinBox;
 
 namespace sd::ui {
 
@@ -24,6 +28,9 @@ class SourcePanel : public QWidget {
 
   // The serial settings the operator entered (the typed path wins over the list).
   live::SerialSettings serial() const;
+  // True when the protocol is text lines or VectorNav (then text() holds the session settings).
+  bool textProtocol() const;
+  live::TextSettings text() const;
   // 1, 2, 5, 10 or 0 (= as fast as possible).
   double speed() const;
   void refreshPorts();
@@ -41,6 +48,9 @@ class SourcePanel : public QWidget {
 
   QLineEdit* pathEdit() const { return path_; }
   QComboBox* speedBox() const { return speed_; }
+  QComboBox* protocolBox() const { return protocol_; }
+  QComboBox* linkBox() const { return link_; }
+  QLineEdit* columnsEdit() const { return columns_; }
   QSlider* seekSlider() const { return seek_; }
   QLabel* healthLabel() const { return health_; }
   QPushButton* connectButton() const { return connect_; }
@@ -62,7 +72,14 @@ class SourcePanel : public QWidget {
 
  private:
   double sliderTime(int v) const;
+  void showProtocolRows();
 
+  QComboBox* protocol_;
+  QComboBox* link_;
+  QSpinBox* udp_port_;
+  QLineEdit* columns_;
+  QDoubleSpinBox* sample_rate_;
+  QFormLayout* device_form_;
   QComboBox* ports_;
   QLineEdit* path_;
   QComboBox* baud_;

@@ -16,27 +16,40 @@
 #include "app/cli/args.hpp"
 #include "app/cli/commands.hpp"
 #include "core/live/live_controller.hpp"
+#include "core/live/text_source.hpp"
 #include "core/nav/units.hpp"
 
 namespace sd::cli {
 
 namespace {
-const char* kHelp = R"(usage: strapdown record --port PATH --output RUN [options]
+const char* kHelp = R"(usage: strapdown record (--port PATH | --udp PORT) --output RUN [options]
 
-Records a live session from a Crossbow DMU without the GUI: ping (R -> H), scaled mode (c -> C), stream
-(C), reconnect on link loss. Writes the run folder RUN (run.json, samples.csv, raw.bin, raw_chunks.csv,
-events.csv; see docs/run-format.md), flushed at least every second. Ctrl-C ends it cleanly.
+Records a live session without the GUI. --protocol dmu (default): a Crossbow DMU, ping (R -> H), scaled
+mode (c -> C), stream (C). --protocol text: any device that prints lines of numbers, the columns named
+by the header line it sends or by --columns, as for files (docs/formats.md). --protocol vectornav:
+$VNIMU / $VNYMR sentences with their checksum, timed by --sample-rate. Reconnects on link loss. Writes
+the run folder RUN (run.json, samples.csv, raw.bin, raw_chunks.csv, events.csv; see
+docs/run-format.md), flushed at least every second. Ctrl-C ends it cleanly.
 
 options:
-  --port PATH          serial device (/dev/ttyUSB0, a pseudo-terminal or a symlink to one) (required)
+  --port PATH          serial device (/dev/ttyUSB0, a pseudo-terminal or a symlink to one)
+  --udp PORT           text and vectornav: listen on this local UDP port instead of a serial port
   --output RUN         run folder to create; must not exist (required)
-  --baud N             38400 (default), 9600, 115200, ...
+  --protocol P         dmu (default), text or vectornav
+  --baud N             38400 (default for dmu), 115200 (default for text, vectornav), 9600, ...
   --duration S         stop after S seconds of wall time (default: until Ctrl-C)
   --rate-range DEG_S   gyro range RR of the unit (default 100)
   --accel-range G      accelerometer range GR of the unit (default 2)
   --nominal-rate HZ    expected packet rate (default 207)
   --keep-accel-sign    do not negate accelerations (units that already report specific force)
   --polled             poll each packet with G instead of continuous mode
+text and vectornav options (the file readers' mapping):
+  --columns NAMES      comma-separated column names, e.g. "t_ms,gx [deg/s],gy [deg/s],gz [deg/s],ax [g],
+                       ay [g],az [g]" (default: from the header line the device sends)
+  --time-unit U, --gyro-unit U, --accel-unit U   override the header's units
+  --sample-rate HZ     times rows without a time column (and every VectorNav sentence) as row / HZ
+  --g M_S2             the g of accelerations given in g (default 9.80665)
+  --accel-sign SIGN    specific-force (default) or negated (the device reports -f)
   --init-lla LAT,LON,H start position for the live solution and the run metadata (default 0,0,0)
   --init-rpy R,P,Y     start attitude in degrees (default 0,0,0)
   --quiet              no progress lines
@@ -44,18 +57,55 @@ options:
 examples:
   strapdown record --port /dev/ttyUSB0 --output runs/cart_0900 --init-lla 40.752169,-89.672332,250
   strapdown record --port /tmp/imu0 --output runs/emulated --duration 60 --quiet
+  strapdown record --protocol text --port /dev/ttyACM0 --baud 115200 --output runs/arduino --duration 60
+  strapdown record --protocol vectornav --udp 5005 --sample-rate 40 --output runs/vn100 --duration 60
 
 exit codes: 0 recorded and closed; 1 the run could not be written; 2 usage error; 3 device or link
 failure.
 )";
+
+// The text source's settings from the command line; the mapping is checked here, so a bad --columns is
+// a usage error before any device is opened.
+live::TextSettings textSettingsFrom(const Args& args, const std::string& protocol) {
+  live::TextSettings t;
+  t.protocol = protocol;
+  if (args.has("udp")) {
+    const long port = args.integer("udp", 0);
+    if (port < 1 || port > 65535) throw UsageError("--udp: a port number 1..65535");
+    t.transport = live::TextSettings::Transport::Udp;
+    t.udp_port = static_cast<quint16>(port);
+  } else {
+    t.port = QString::fromStdString(args.required("port"));
+  }
+  t.baud = static_cast<int>(args.integer("baud", 115200));
+  if (t.baud <= 0) throw UsageError("--baud: must be positive");
+  t.columns = args.value("columns").value_or("");
+  t.time_unit = args.value("time-unit").value_or("");
+  t.gyro_unit = args.value("gyro-unit").value_or("");
+  t.accel_unit = args.value("accel-unit").value_or("");
+  t.sample_rate_hz = args.number("sample-rate", 0.0);
+  if (t.sample_rate_hz < 0.0) throw UsageError("--sample-rate: must be positive");
+  t.g_m_s2 = args.number("g", t.g_m_s2);
+  if (!(t.g_m_s2 > 0.0)) throw UsageError("--g: must be positive");
+  if (const auto sign = args.value("accel-sign")) {
+    if (*sign == "negated") t.negate_accel = true;
+    else if (*sign != "specific-force" && *sign != "default") {
+      throw UsageError("--accel-sign: expected specific-force or negated, got '" + *sign + "'");
+    }
+  }
+  const TextStreamDecoder check(live::textDecoderOptions(t));
+  if (!check.ok()) throw UsageError(check.error());
+  return t;
+}
 
 std::atomic<int> g_stop_signal{0};
 extern "C" void strapdownRecordOnStopSignal(int sig) { g_stop_signal.store(sig); }
 
 int runRecord(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
-                  {"port", "output", "baud", "duration", "rate-range", "accel-range", "nominal-rate", "init-lla",
-                   "init-rpy"},
+                  {"port", "udp", "protocol", "output", "baud", "duration", "rate-range", "accel-range",
+                   "nominal-rate", "init-lla", "init-rpy", "columns", "time-unit", "gyro-unit", "accel-unit",
+                   "sample-rate", "g", "accel-sign"},
                   {"help", "keep-accel-sign", "polled", "quiet"});
   if (args.flag("help")) {
     io.out << kHelp;
@@ -63,9 +113,23 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
   }
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   live::SessionRequest request;
-  request.kind = live::SessionRequest::Kind::Serial;
-  request.serial.port = QString::fromStdString(args.required("port"));
+  const std::string protocol = args.value("protocol").value_or("dmu");
+  if (protocol != "dmu" && protocol != "text" && protocol != "vectornav") {
+    throw UsageError("--protocol: expected dmu, text or vectornav, got '" + protocol + "'");
+  }
+  if (args.has("port") == args.has("udp")) throw UsageError("give one of --port PATH or --udp PORT");
   request.record_dir = args.required("output");
+  if (protocol != "dmu") {
+    request.kind = live::SessionRequest::Kind::Text;
+    request.text = textSettingsFrom(args, protocol);
+  } else {
+    if (args.has("udp")) throw UsageError("--udp: the Crossbow DMU speaks over a serial port only (--port)");
+    for (const char* o : {"columns", "time-unit", "gyro-unit", "accel-unit", "sample-rate"}) {
+      if (args.has(o)) throw UsageError(std::string("--") + o + ": for --protocol text or vectornav only");
+    }
+    request.kind = live::SessionRequest::Kind::Serial;
+    request.serial.port = QString::fromStdString(args.required("port"));
+  }
   request.serial.baud = static_cast<int>(args.integer("baud", 38400));
   if (request.serial.baud <= 0) throw UsageError("--baud: must be positive");
   request.serial.rate_range_deg_s = args.number("rate-range", 100.0);
@@ -122,10 +186,12 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
     if (!quiet && live::steadyNowNs() - last_progress_ns > 5'000'000'000LL) {
       last_progress_ns = live::steadyNowNs();
       char buf[200];
-      std::snprintf(buf, sizeof buf, "record: %llu samples, %.1f Hz (nominal %.0f), lost %llu, checksum %llu\n",
+      std::snprintf(buf, sizeof buf,
+                    "record: %llu samples, %.1f Hz (nominal %.0f), lost %llu, checksum %llu, bad lines %llu\n",
                     static_cast<unsigned long long>(last.samples), last.measured_rate_hz, last.nominal_rate_hz,
                     static_cast<unsigned long long>(last.lost_packets),
-                    static_cast<unsigned long long>(last.checksum_failures));
+                    static_cast<unsigned long long>(last.checksum_failures),
+                    static_cast<unsigned long long>(last.bad_lines));
       io.err << buf;
     }
     if (b->final) loop.quit();
@@ -155,11 +221,11 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "run          %s (%s)\nsamples      %llu\nlost         %llu packets, %llu checksum failures, "
-                "%llu resyncs, %llu link losses\n",
+                "%llu resyncs, %llu link losses\nbad lines    %llu\n",
                 request.record_dir.c_str(), info.valid ? info.state.c_str() : "not written",
                 static_cast<unsigned long long>(last.samples), static_cast<unsigned long long>(last.lost_packets),
                 static_cast<unsigned long long>(last.checksum_failures), static_cast<unsigned long long>(last.resyncs),
-                static_cast<unsigned long long>(last.link_losses));
+                static_cast<unsigned long long>(last.link_losses), static_cast<unsigned long long>(last.bad_lines));
   if (!error.isEmpty()) {
     io.err << "strapdown record: " << error.toStdString() << '\n';
     if (info.valid) io.out << buf;
@@ -179,6 +245,7 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
 
 }  // namespace
 
-STRAPDOWN_COMMAND("record", "record a live session from a serial DMU into a run folder (headless)", runRecord);
+STRAPDOWN_COMMAND("record", "record a live session (serial DMU, text lines or VectorNav, serial or UDP) into a run folder",
+                  runRecord);
 
 }  // namespace sd::cli

@@ -46,6 +46,7 @@ struct LiveHealth {
   std::uint64_t resyncs = 0;
   std::uint64_t timestamp_anomalies = 0;
   std::uint64_t link_losses = 0;
+  std::uint64_t bad_lines = 0;  // text sources: rejected lines (garbage, cut, non-text, bad checksum...)
   std::uint64_t bytes = 0;
   int queue_depth = 0;                  // batches published but not yet taken by the UI
   std::uint64_t recorder_backlog = 0;   // samples handed to the recorder, not yet on disk
@@ -87,15 +88,36 @@ struct SerialSettings {
   int silence_timeout_ms = 1500;   // streaming without a byte this long counts as link loss
 };
 
+// A device that streams lines of text (numbers under a header, or VectorNav sentences) over a serial
+// port or UDP (core/live/text_source.hpp). The mapping options are the file readers' (ReaderOptions).
+struct TextSettings {
+  enum class Transport { Serial, Udp };
+  Transport transport = Transport::Serial;
+  QString port;            // serial: a path or a QSerialPortInfo name
+  int baud = 115200;       // serial
+  quint16 udp_port = 0;    // UDP: the local port the device sends to
+  std::string protocol = "text";  // text | vectornav
+  std::string columns;     // empty: from the device's header line
+  std::string time_unit, gyro_unit, accel_unit;
+  double g_m_s2 = 9.80665;
+  bool negate_accel = false;
+  double sample_rate_hz = 0.0;  // times rows without a time column (VectorNav: required)
+  int retry_interval_ms = 250;
+  int silence_timeout_ms = 1500;
+  int max_line_bytes = 1024;
+};
+
 struct SessionRequest {
-  enum class Kind { Replay, Serial };
+  enum class Kind { Replay, Serial, Text };
   Kind kind = Kind::Replay;
   // Replay: any openReader format, or a run folder.
   std::string path;
   std::string format = "auto";
   double speed = 1.0;  // 1, 2, 5, 10, ... ; 0 = as fast as possible
-  // Serial.
+  // Serial (Crossbow DMU).
   SerialSettings serial;
+  // Text lines (serial or UDP).
+  TextSettings text;
   // Both.
   PipelineOptions pipeline;
   bool initial_time_from_first_sample = true;  // as `strapdown process`: t0 = first time - first dt

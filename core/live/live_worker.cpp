@@ -8,6 +8,7 @@
 #include "core/live/pipeline_feed.hpp"
 #include "core/live/replay_source.hpp"
 #include "core/live/run_recorder.hpp"
+#include "core/live/text_source.hpp"
 #include "core/nav/units.hpp"
 #ifdef STRAPDOWN_LIVE_HAVE_SERIAL
 #include "core/live/serial_source.hpp"
@@ -96,6 +97,14 @@ void LiveWorker::startSession(std::uint64_t job, const SessionRequest& request) 
       meta.accel_range_g = request.serial.accel_range_g;
       meta.negate_accel = request.serial.negate_accel;
       meta.nominal_rate_hz = request.serial.nominal_rate_hz;
+    } else if (request.kind == SessionRequest::Kind::Text) {
+      const TextSettings& t = request.text;
+      meta.source = t.transport == TextSettings::Transport::Udp ? "udp" : "serial";
+      meta.device_port = textSourceName(t);
+      meta.baud = t.transport == TextSettings::Transport::Udp ? 0 : t.baud;
+      meta.protocol = t.protocol == "vectornav" ? "vectornav-ascii" : "text-lines";
+      meta.negate_accel = t.negate_accel;
+      meta.nominal_rate_hz = t.sample_rate_hz;
     } else {
       meta.source = "replay";
       meta.device_port = request.path;
@@ -129,6 +138,16 @@ void LiveWorker::startSession(std::uint64_t job, const SessionRequest& request) 
     active_ = true;
     publish_timer_.start(kPublishPeriodMs);
     replay_->start();
+    return;
+  }
+  if (request.kind == SessionRequest::Kind::Text) {
+    health_.nominal_rate_hz = request.text.sample_rate_hz;
+    text_ = new TextSource(*this, request.text, this);
+    text_->setHostOrigin(host_origin_ns_);
+    if (recorder_) recorder_->setSection("text_source", text_->sectionJson());
+    active_ = true;
+    publish_timer_.start(kPublishPeriodMs);
+    text_->start();
     return;
   }
 #ifdef STRAPDOWN_LIVE_HAVE_SERIAL
@@ -229,6 +248,10 @@ void LiveWorker::finishSession(LinkState end_state) {
 #endif
   const bool ended_by_itself = replay_ && health_.state == LinkState::Finished;  // finish() already done
   if (replay_) replay_->stop();
+  if (text_) {
+    text_->stop();
+    publishTextCounters();  // the last counts into the run before it closes
+  }
   if (pipeline_ && !ended_by_itself) finishPipeline(*pipeline_, batch_->outputs);
   closeRecorder();
   health_.state = end_state;
@@ -238,6 +261,10 @@ void LiveWorker::finishSession(LinkState end_state) {
   if (replay_) {
     replay_->deleteLater();
     replay_ = nullptr;
+  }
+  if (text_) {
+    text_->deleteLater();
+    text_ = nullptr;
   }
 #ifdef STRAPDOWN_LIVE_HAVE_SERIAL
   if (serial_) {
@@ -316,6 +343,28 @@ void LiveWorker::shutdown() {
   if (QThread* t = thread(); t && t != QCoreApplication::instance()->thread()) t->quit();
 }
 
+void LiveWorker::publishTextCounters() {
+  if (!text_) return;
+  const SourceCounters c = text_->counters();
+  health_.bytes = c.bytes;
+  health_.lost_packets = c.lost_packets;
+  health_.checksum_failures = c.checksum_failures;
+  health_.resyncs = c.resyncs;
+  health_.timestamp_anomalies = c.timestamp_anomalies;
+  health_.link_losses = c.link_losses;
+  health_.bad_lines = c.bad_lines;
+  if (recorder_) {
+    RunCounters rc;
+    rc.lost_packets = c.lost_packets;
+    rc.checksum_failures = c.checksum_failures;
+    rc.resyncs = c.resyncs;
+    rc.timestamp_anomalies = c.timestamp_anomalies;
+    rc.link_losses = c.link_losses;
+    recorder_->setCounters(rc);
+    recorder_->setSection("text_source", text_->sectionJson());
+  }
+}
+
 void LiveWorker::publish(bool final) {
   const std::int64_t now = steadyNowNs();
   const bool empty = batch_->samples.empty();
@@ -346,6 +395,7 @@ void LiveWorker::publish(bool final) {
     }
   }
 #endif
+  publishTextCounters();
   if (recorder_) {
     health_.recorder_backlog = recorder_->backlog();
     if (!recorder_failed_ && !recorder_->ok()) {

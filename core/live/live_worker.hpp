@@ -21,6 +21,7 @@ namespace sd::live {
 
 class ReplaySource;
 class SerialSource;
+class TextSource;
 class RunRecorder;
 
 class LiveWorker : public QObject, private SampleSink {
@@ -64,6 +65,7 @@ class LiveWorker : public QObject, private SampleSink {
   void onSourceFinished(const std::string& error) override;
 
   void publish(bool final);
+  void publishTextCounters();  // text source counters -> health and the run
   void finishSession(LinkState end_state);
   void closeRecorder();
   void resetBatch();
@@ -85,6 +87,7 @@ class LiveWorker : public QObject, private SampleSink {
   std::unique_ptr<Pipeline> pipeline_;
   ReplaySource* replay_ = nullptr;  // child QObject, on this thread
   SerialSource* serial_ = nullptr;  // child QObject, on this thread
+  TextSource* text_ = nullptr;      // child QObject, on this thread
   std::unique_ptr<RunRecorder> recorder_;
   bool recorder_failed_ = false;
   std::vector<Checkpoint> checkpoints_;

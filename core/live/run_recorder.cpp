@@ -1,5 +1,6 @@
 #include "core/live/run_recorder.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace sd::live {
@@ -61,6 +62,17 @@ void RunRecorder::setDeviceIdentity(const std::string& serial_number, const std:
   pending_.has_identity = true;
 }
 
+void RunRecorder::setSection(const std::string& name, const std::string& json) {
+  std::lock_guard lock(mutex_);
+  for (auto& [n, j] : pending_.sections) {
+    if (n == name) {
+      j = json;
+      return;
+    }
+  }
+  pending_.sections.emplace_back(name, json);
+}
+
 void RunRecorder::writePending(Pending& p) {
   for (const auto& [s, host] : p.samples) writer_->writeSample(s, host);
   std::size_t offset = 0;
@@ -69,8 +81,13 @@ void RunRecorder::writePending(Pending& p) {
     offset += n;
   }
   for (const auto& e : p.events) writer_->writeEvent(e.host, e.device, e.kind, e.detail);
-  if (!p.annotations.empty() || p.has_counters || p.has_identity) {
+  if (!p.annotations.empty() || p.has_counters || p.has_identity || !p.sections.empty()) {
     RunMetadata& m = writer_->metadata();
+    for (auto& [name, json] : p.sections) {
+      auto it = std::find_if(m.sections.begin(), m.sections.end(), [&](const auto& x) { return x.first == name; });
+      if (it != m.sections.end()) it->second = std::move(json);
+      else m.sections.emplace_back(name, std::move(json));
+    }
     for (auto& a : p.annotations) m.annotations.push_back(std::move(a));
     if (p.has_counters) {
       // The writer counts samples, bytes and gaps itself; the decoder totals come from the source.

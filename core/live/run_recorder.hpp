@@ -36,6 +36,8 @@ class RunRecorder {
   void addAnnotation(double time_s, const std::string& text);
   void setCounters(const RunCounters& c);  // decoder totals, saved with the metadata
   void setDeviceIdentity(const std::string& serial_number, const std::string& vid_pid);
+  // A run.json section (JSON value text), replacing one of the same name; saved at the next flush.
+  void setSection(const std::string& name, const std::string& json);
 
   // Samples pushed but not yet written to the kernel.
   std::uint64_t backlog() const { return backlog_.load(std::memory_order_relaxed); }
@@ -59,6 +61,7 @@ class RunRecorder {
     RunCounters counters;
     std::string serial_number, vid_pid;
     bool has_identity = false;
+    std::vector<std::pair<std::string, std::string>> sections;
   };
   void run();
   void writePending(Pending& p);

@@ -12,7 +12,7 @@ namespace sd::live {
 
 struct SourceCounters {
   std::uint64_t bytes = 0, lost_packets = 0, checksum_failures = 0, resyncs = 0, timestamp_anomalies = 0,
-                link_losses = 0;
+                link_losses = 0, bad_lines = 0;
 };
 
 class SampleSink {
