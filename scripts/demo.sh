@@ -7,14 +7,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)"
 demo=resources/demo/cart_rectangle_gyroview.txt
 truth=resources/demo/cart_rectangle_truth.csv
 start=40.752169,-89.672332,250
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+  cmake --build --preset release -j "$(nproc)" --target strapdown-studio
   exec ./build/release/app/strapdown-studio "$demo" --init-lla "$start" --init-rpy 0,0,0 --aiding zupt+nhc
 fi
 echo "no display: processing the demo run headless (strapdown process)"
+cmake --build --preset release -j "$(nproc)" --target strapdown
 ./build/release/app/strapdown process "$demo" --init-lla "$start" --aiding zupt+nhc --smooth \
   --output build/demo_solution.csv
 echo "solution: build/demo_solution.csv; error against $truth:"

@@ -1,12 +1,26 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the build needs, only those missing (apt-get; sudo when not root).
+# Installs the Debian 12 packages that the build, every test, the demo, packaging, the screenshot
+# scripts and the asan/fuzz presets need, only those missing (apt-get; sudo when not root).
+# Checked on a minimal Debian 12 root by scripts/fresh-machine-check.sh (what CI runs).
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config
+  # toolchain: compiler, build system; dpkg-dev brings dpkg-shlibdeps for the package's Depends
+  build-essential cmake ninja-build pkg-config dpkg-dev
+  # libraries (CMakeLists.txt, tests/, bench/): Eigen, GoogleTest/Mock, Google Benchmark
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev libgl-dev
-  xvfb xauth
+  # Qt 6: Widgets, Charts (its CMake package needs Qt6OpenGL), SerialPort, Svg, Test (in qt6-base-dev)
+  qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev libqt6opengl6-dev libgl-dev
+  # fonts: the offscreen window and the PDF report draw text
+  fontconfig fonts-dejavu-core
+  # packaging.deb (cpack -G DEB needs `file`; dpkg-deb is in dpkg)
+  file
+  # PdfReport.PagesRenderAndAreNotBlank renders the PDF back with pdftoppm
+  poppler-utils
+  # scripts/demo.sh and scripts/screenshots.sh: the window under Xvfb; scripts/*.py
+  xvfb xauth python3
+  # fuzz preset (clang + libFuzzer runtime); the asan preset uses g++'s sanitizers (in build-essential)
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()

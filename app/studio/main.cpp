@@ -8,7 +8,9 @@
 #include <QLineEdit>
 #include <QTimer>
 #include <cstdio>
+#include <cstring>
 #include <limits>
+#include <memory>
 
 #include "core/nav/units.hpp"
 #include "core/pipeline/pipeline.hpp"
@@ -38,16 +40,32 @@ bool triple(const QString& text, double out[3]) {
   return true;
 }
 
+// True when the command line only asks for help or the version. Those are answered without a GUI
+// application, which would need a display (Qt aborts when no platform plugin can start).
+bool onlyInformation(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--") == 0) return false;
+    for (const char* flag : {"-h", "--help", "--help-all", "-?", "-v", "--version"}) {
+      if (std::strcmp(argv[i], flag) == 0) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QApplication::setApplicationName(QStringLiteral("Strapdown Studio"));
-  QApplication::setOrganizationName(QStringLiteral("StrapdownStudio"));
+  const std::unique_ptr<QCoreApplication> app =
+      onlyInformation(argc, argv) ? std::make_unique<QCoreApplication>(argc, argv)
+                                  : std::make_unique<QApplication>(argc, argv);
+  QCoreApplication::setApplicationName(QStringLiteral("Strapdown Studio"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(STRAPDOWN_VERSION));
+  QCoreApplication::setOrganizationName(QStringLiteral("StrapdownStudio"));
 
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral("IMU strapdown navigation: the operator's window"));
   parser.addHelpOption();
+  parser.addVersionOption();
   parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("recording to open (any supported format)"));
   const QCommandLineOption replay(QStringLiteral("replay"), QStringLiteral("recording to process"), QStringLiteral("FILE"));
   const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("save the window as PNG and exit"),
@@ -78,7 +96,7 @@ int main(int argc, char** argv) {
       QStringLiteral("bring the Calibrate tab to the front and capture the first still window once the file is processed"));
   parser.addOptions({replay, shot, at, lla, rpy, aiding, dark, simulate, imu, seed, show_source, connect_port,
                      show_calibrate});
-  parser.process(app);
+  parser.process(*app);  // answers --help / --version and exits
 
   QString file = parser.value(replay);
   if (file.isEmpty() && !parser.positionalArguments().isEmpty()) file = parser.positionalArguments().front();
@@ -139,16 +157,16 @@ int main(int argc, char** argv) {
   window.show();
 
   if (screenshot) {
-    auto* job = new sd::ui::ScreenshotJob(&window, file, parser.value(shot), &app);
+    auto* job = new sd::ui::ScreenshotJob(&window, file, parser.value(shot), app.get());
     int code = 1;
-    QObject::connect(job, &sd::ui::ScreenshotJob::done, &app, [&code](int c, const QString& message) {
+    QObject::connect(job, &sd::ui::ScreenshotJob::done, app.get(), [&code](int c, const QString& message) {
       code = c;
       if (c != 0) fail(message);
       QApplication::exit(c);
     });
     QTimer::singleShot(0, job, &sd::ui::ScreenshotJob::start);
     // A bound on the whole run, so automated checks never hang.
-    QTimer::singleShot(600000, &app, [] { QApplication::exit(fail(QStringLiteral("timed out"))); });
+    QTimer::singleShot(600000, app.get(), [] { QApplication::exit(fail(QStringLiteral("timed out"))); });
     QApplication::exec();
     return code;
   }

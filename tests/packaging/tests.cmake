@@ -1,7 +1,12 @@
 # The Debian package: cpack -G DEB in the build tree, unpack it into a scratch root and run the CLI
 # from the unpacked files (tests/packaging/check_deb.cmake). Needs cpack and dpkg-deb.
+# Both come with Debian (dpkg, cmake) and cpack -G DEB also needs `file` (scripts/setup-deps.sh):
+# without dpkg-deb the test is still added and fails, it never disappears.
 find_program(STRAPDOWN_DPKG_DEB dpkg-deb)
-if(STRAPDOWN_DPKG_DEB AND CMAKE_CPACK_COMMAND)
+if(NOT STRAPDOWN_DPKG_DEB)
+  set(STRAPDOWN_DPKG_DEB dpkg-deb-not-found)
+endif()
+if(CMAKE_CPACK_COMMAND)
   add_test(NAME packaging.deb
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DCPACK=${CMAKE_CPACK_COMMAND} -DDPKG_DEB=${STRAPDOWN_DPKG_DEB}

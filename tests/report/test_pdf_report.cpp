@@ -78,7 +78,7 @@ TEST(PdfReport, ExportWritesThePdfAndThePlots) {
 
 TEST(PdfReport, PagesRenderAndAreNotBlank) {
 #ifndef STRAPDOWN_PDFTOPPM
-  GTEST_SKIP() << "pdftoppm (poppler-utils) not installed";
+  FAIL() << "pdftoppm (poppler-utils) not found at configure time: scripts/setup-deps.sh installs it";
 #else
   const Exported& e = exported();
   ASSERT_EQ(e.result.code, 0) << e.result.err;

@@ -1,5 +1,6 @@
-# The run report (report/): plots painted into images, the PDF rendered back with pdftoppm when it is
-# installed (poppler-utils), the PNG and SVG plot files. GUI build only (Qt Gui + Svg).
+# The run report (report/): plots painted into images, the PDF rendered back with pdftoppm
+# (poppler-utils, from scripts/setup-deps.sh: without it that test fails, it never skips), the PNG and
+# SVG plot files. GUI build only (Qt Gui + Svg).
 file(GLOB tests_report CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/test_*.cpp)
 if(tests_report AND TARGET strapdown_report)
   strapdown_gtest(test_report ${tests_report})

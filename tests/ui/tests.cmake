@@ -13,3 +13,13 @@ add_dependencies(test_panels strapdown)
 target_link_libraries(test_source PRIVATE util)
 target_compile_definitions(test_source PRIVATE STRAPDOWN_CLI_PATH="$<TARGET_FILE:strapdown>")
 add_dependencies(test_source strapdown)
+# The GUI answers --help and --version without a display: no DISPLAY, no WAYLAND_DISPLAY and no
+# QT_QPA_PLATFORM (Qt would otherwise abort trying the xcb plugin, exit 134).
+foreach(flag help version)
+  add_test(NAME ui.studio_${flag}_without_display
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=QT_QPA_PLATFORM
+                   $<TARGET_FILE:strapdown-studio> --${flag})
+endforeach()
+set_tests_properties(ui.studio_help_without_display PROPERTIES PASS_REGULAR_EXPRESSION "--init-lla" TIMEOUT 30)
+set_tests_properties(ui.studio_version_without_display PROPERTIES
+                     PASS_REGULAR_EXPRESSION "Strapdown Studio ${PROJECT_VERSION}" TIMEOUT 30)
