@@ -58,8 +58,23 @@ mirror() {
 work=$(mktemp -d "${STRAPDOWN_FRESH_WORK:-/var/tmp}/strapdown-fresh.XXXXXX")
 root=$work/root
 mounted=()
+# Processes whose root is the fresh root (a command interrupted mid-build leaves compilers behind).
+inside() {
+  local p r
+  for p in /proc/[0-9]*; do
+    r=$(readlink "$p/root" 2>/dev/null) || continue
+    case "$r" in "$root"|"$root"/*) echo "${p#/proc/}" ;; esac
+  done
+}
 cleanup() {
-  local rc=$? m
+  local rc=$? m pids
+  pids=$(inside)
+  if [ -n "$pids" ]; then
+    kill $pids 2>/dev/null || true
+    sleep 2
+    pids=$(inside)
+    [ -z "$pids" ] || kill -9 $pids 2>/dev/null || true
+  fi
   for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do
     m=${mounted[i]}
     umount -R "$m" 2>/dev/null || umount -R -l "$m" 2>/dev/null || say "could not unmount $m"
@@ -68,7 +83,8 @@ cleanup() {
   exit $rc
 }
 trap cleanup EXIT
-trap 'exit 130' INT TERM
+# On a signal, stop what runs inside the root first, so the pipeline we wait on ends and cleanup runs.
+trap 'kill $(inside) 2>/dev/null; exit 130' INT TERM
 
 # 1. The base root: debootstrap once, then from the cache.
 if [ -f "$base_tar" ]; then
@@ -133,9 +149,11 @@ for cmd in "${commands[@]}"; do
   say "== $cmd"
   start=$SECONDS
   set +e
+  # In the background and waited for, so a signal reaches our trap at once (pipefail: the chroot's status).
   chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
-    /bin/bash -c "cd $dest && $cmd" 2>&1 | tee "$log"
-  rc=${PIPESTATUS[0]}
+    /bin/bash -c "cd $dest && $cmd" 2>&1 | tee "$log" &
+  wait $!
+  rc=$?
   set -e
   summary=$(grep -E "tests passed|tests failed out of|No tests were found" "$log" | tail -1 || true)
   say "== $cmd: exit $rc in $((SECONDS - start)) s${summary:+; $summary}"
