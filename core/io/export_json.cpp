@@ -79,7 +79,7 @@ class Parser {
       ++pos_;
       JsonValue member;
       if (!value(member, depth + 1)) return false;
-      v.members.emplace_back(std::move(key), std::move(member));
+      v.members.push_back({std::move(key), std::move(member)});
       skip();
       if (pos_ < t_.size() && t_[pos_] == ',') {
         ++pos_;

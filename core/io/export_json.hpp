@@ -9,6 +9,8 @@
 
 namespace sd {
 
+struct JsonMember;
+
 struct JsonValue {
   enum class Type { Null, Bool, Number, String, Array, Object };
   Type type = Type::Null;
@@ -16,13 +18,21 @@ struct JsonValue {
   double number = 0.0;
   std::string text;                                      // String
   std::vector<JsonValue> items;                          // Array
-  std::vector<std::pair<std::string, JsonValue>> members;  // Object, in file order
+  // Object, in file order. Not std::pair: a pair of the still incomplete JsonValue does not compile
+  // with libstdc++ 12 under clang 14 (the fuzz preset); a vector of an incomplete struct is standard.
+  std::vector<JsonMember> members;
 
   // Member `key` of an object, or nullptr.
   const JsonValue* find(const std::string& key) const;
   // The number of member `key` (when it is one) or `fallback`.
   double numberOr(const std::string& key, double fallback) const;
   std::string stringOr(const std::string& key, const std::string& fallback) const;
+};
+
+// One object member; `first`/`second` as the std::pair it replaces.
+struct JsonMember {
+  std::string first;
+  JsonValue second;
 };
 
 // Parses `text` into `out`; false with `error` giving the byte offset and the reason.
