@@ -11,7 +11,7 @@ cmake --build --preset fuzz -j 2 --target "${targets[@]}"
 for t in "${targets[@]}"; do
   corpus="build/fuzz/corpus/$t"
   mkdir -p "$corpus"
-  [ -d tests/data ] && find tests/data -maxdepth 1 -type f ! -name README.md -exec cp -n {} "$corpus/" \;
+  find tests/data tests/data/hostile -maxdepth 1 -type f ! -name README.md -exec cp -n {} "$corpus/" \;
   echo "== $t: ${seconds} s"
   (cd build/fuzz && "./fuzz/$t" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=1024 \
       -print_final_stats=1 "corpus/$t" 2>&1 | grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb|Done )|ERROR|SUMMARY|crash-" || true)
