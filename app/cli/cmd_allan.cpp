@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "app/cli/cmd_calib_common.hpp"
+#include "app/cli/output_check.hpp"
 #include "core/calib/allan.hpp"
 
 namespace sd::cli {
@@ -67,6 +68,8 @@ int runAllan(const std::vector<std::string>& argv, Io io) {
     throw UsageError("--max-tau-fraction: expected (0, 0.5]");
   if (const auto t = args.value("terms")) o.fit_terms = parseTerms(*t);
 
+  if (const int rc = refuseUnsafeOutputs("allan", args.positional(), fileOutputs(args, {"output"}), io); rc >= 0)
+    return rc;
   std::vector<ImuSample> samples;
   if (const int rc = calib_cli::loadSamples("allan", args, samples, io); rc >= 0) return rc;
   std::string error;
@@ -77,20 +80,18 @@ int runAllan(const std::vector<std::string>& argv, Io io) {
   }
   if (!r->warning.empty()) io.err << "strapdown allan: warning: " << r->warning << '\n';
   if (const auto path = args.value("output")) {
-    std::FILE* f = std::fopen(path->c_str(), "wb");
-    if (!f) {
-      io.err << "strapdown allan: " << *path << ": cannot open for writing\n";
-      return kExitInput;
+    OutputFile out(*path, true);
+    std::FILE* f = out.get();
+    bool good = out.ok() && out.check(std::fputs("tau_s,m,terms,adev_gyro_x_rad_s,adev_gyro_y_rad_s,adev_gyro_z_rad_s,"
+                                                 "adev_accel_x_m_s2,adev_accel_y_m_s2,adev_accel_z_m_s2\n", f) >= 0);
+    for (std::size_t k = 0; good && k < r->points.size(); ++k) {
+      const auto& p = r->points[k];
+      good = out.check(std::fprintf(f, "%.9g,%zu,%zu", p.tau_s, p.m, p.terms) >= 0);
+      for (int i = 0; good && i < 6; ++i) good = out.check(std::fprintf(f, ",%.9g", p.adev(i)) >= 0);
+      good = good && out.check(std::fputc('\n', f) != EOF);
     }
-    std::fputs("tau_s,m,terms,adev_gyro_x_rad_s,adev_gyro_y_rad_s,adev_gyro_z_rad_s,adev_accel_x_m_s2,"
-               "adev_accel_y_m_s2,adev_accel_z_m_s2\n", f);
-    for (const auto& p : r->points) {
-      std::fprintf(f, "%.9g,%zu,%zu", p.tau_s, p.m, p.terms);
-      for (int i = 0; i < 6; ++i) std::fprintf(f, ",%.9g", p.adev(i));
-      std::fputc('\n', f);
-    }
-    if (std::fclose(f) != 0) {
-      io.err << "strapdown allan: " << *path << ": write failed\n";
+    if (!good || !out.commit()) {
+      io.err << "strapdown allan: " << out.error() << '\n';
       return kExitInput;
     }
   }

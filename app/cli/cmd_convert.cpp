@@ -6,6 +6,7 @@
 #include "app/cli/args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/input_options.hpp"
+#include "app/cli/output_check.hpp"
 #include "core/io/reader_factory.hpp"
 #include "core/io/sample_writer.hpp"
 
@@ -34,7 +35,8 @@ examples:
       --output -
   strapdown convert samples.csv --to dmu --output replay.dmu
 
-exit codes: 0 done, 1 unreadable input (or --on-error stop hit) or unwritable output, 2 usage error
+exit codes: 0 done, 1 unreadable input (or --on-error stop hit), unwritable output or an output that
+is an input (nothing is written then), 2 usage error
 (unknown format or option).
 )";
 
@@ -59,6 +61,8 @@ int runConvert(const std::vector<std::string>& argv, Io io) {
   for (const auto& n : writerFormatNames()) known |= n == wo.format;
   if (!known) throw UsageError("--to: expected csv, gyroview, increments or dmu, got '" + wo.format + "'");
 
+  if (const int rc = refuseUnsafeOutputs("convert", {input}, {{"--output", output, false}}, io); rc >= 0) return rc;
+
   std::string error;
   auto reader = openReader(input, ro, error);
   if (!reader) {
@@ -81,13 +85,14 @@ int runConvert(const std::vector<std::string>& argv, Io io) {
     ++n;
   }
   printReaderMessages(io.err, "strapdown convert", *reader);
-  if (!writer->close() || !write_ok) {
-    io.err << "strapdown convert: " << writer->error() << '\n';
-    return kExitInput;
-  }
+  // A failure leaves no output: the writer is dropped uncommitted (core/io/output_file.hpp).
   if (reader->stoppedOnError()) return kExitInput;
   if (n == 0) {
     io.err << "strapdown convert: " << input << ": no samples\n";
+    return kExitInput;
+  }
+  if (!write_ok || !writer->close()) {
+    io.err << "strapdown convert: " << writer->error() << '\n';
     return kExitInput;
   }
   char buf[256];

@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "app/cli/cmd_calib_common.hpp"
+#include "app/cli/output_check.hpp"
 #include "core/calib/bias_capture.hpp"
 
 namespace sd::cli {
@@ -43,6 +44,8 @@ int runDetect(const std::vector<std::string>& argv, Io io) {
     io.out << calib_cli::withOptions(kHelp, calib_cli::kReaderOptionsHelp + calib_cli::detectorOptionsHelp("17", "2.45: chi2(16) 99.9 % / 16"));
     return kExitOk;
   }
+  if (const int rc = refuseUnsafeOutputs("detect", args.positional(), fileOutputs(args, {"output"}), io); rc >= 0)
+    return rc;
   std::vector<ImuSample> samples;
   if (const int rc = calib_cli::loadSamples("detect", args, samples, io); rc >= 0) return rc;
   const DetectorOptions o = calib_cli::detectorOptions(args, samples);
@@ -52,17 +55,13 @@ int runDetect(const std::vector<std::string>& argv, Io io) {
   const auto segments = findStationarySegments(samples, o, min_seg, &flags);
 
   if (const auto path = args.value("output")) {
-    std::FILE* f = std::fopen(path->c_str(), "wb");
-    if (!f) {
-      io.err << "strapdown detect: " << *path << ": cannot open for writing\n";
-      return kExitInput;
-    }
-    std::fputs("time_s,statistic,threshold,stationary\n", f);
-    for (std::size_t k = 0; k < samples.size(); ++k)
-      std::fprintf(f, "%.6f,%.6g,%.6g,%d\n", samples[k].time_s, flags[k].statistic, flags[k].threshold,
-                   flags[k].stationary ? 1 : 0);
-    if (std::fclose(f) != 0) {
-      io.err << "strapdown detect: " << *path << ": write failed\n";
+    OutputFile out(*path, true);
+    bool good = out.ok() && out.check(std::fputs("time_s,statistic,threshold,stationary\n", out.get()) >= 0);
+    for (std::size_t k = 0; good && k < samples.size(); ++k)
+      good = out.check(std::fprintf(out.get(), "%.6f,%.6g,%.6g,%d\n", samples[k].time_s, flags[k].statistic,
+                                    flags[k].threshold, flags[k].stationary ? 1 : 0) >= 0);
+    if (!good || !out.commit()) {
+      io.err << "strapdown detect: " << out.error() << '\n';
       return kExitInput;
     }
   }

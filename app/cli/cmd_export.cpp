@@ -16,6 +16,7 @@
 #include "app/cli/export_outputs.hpp"
 #include "app/cli/initial_state_options.hpp"
 #include "app/cli/input_options.hpp"
+#include "app/cli/output_check.hpp"
 #include "core/io/export_run.hpp"
 #include "core/io/export_track.hpp"
 #include "core/io/reader_factory.hpp"
@@ -77,7 +78,8 @@ examples:
   strapdown export imu2_increments.txt --format increments --init-lla -32.83,-68.79,700 --csv out.csv
   strapdown export runs/cart --aiding zupt+nhc --pdf cart_report.pdf --png plots --kml cart.kml
 
-exit codes: 0 done, 1 unreadable input or unwritable output (or no sample in the time range),
+exit codes: 0 done, 1 unreadable input, unwritable output, an output that is an input or lies inside a
+run folder (checked before anything is written) or no sample in the time range,
 2 usage error (unknown option or column, bad --from/--to, no output asked for, --pdf without Qt).
 )";
 
@@ -87,15 +89,21 @@ std::string num(double v) {
   return buf;
 }
 
+// Writes `text` to `to` whole or not at all (core/io/output_file.hpp).
+bool saveText(const std::string& to, const std::string& text, std::string& error) {
+  OutputFile out;
+  if (out.open(to, true) && out.check(std::fwrite(text.data(), 1, text.size(), out.get()) == text.size()) &&
+      out.commit())
+    return true;
+  return error = out.error(), false;
+}
+
 bool copyFile(const std::string& from, const std::string& to, std::string& error) {
   std::ifstream in(from, std::ios::binary);
-  std::ofstream out(to, std::ios::binary);
   if (!in) return error = from + ": cannot open", false;
-  if (!out) return error = to + ": cannot open for writing", false;
-  out << in.rdbuf();
-  out.flush();
-  if (!out) return error = to + ": write failed", false;
-  return true;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return saveText(to, text.str(), error);
 }
 
 int runExport(const std::vector<std::string>& argv, Io io) {
@@ -145,6 +153,10 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     io.err << "strapdown export: " << input << ": no such run folder or file\n";
     return kExitInput;
   }
+  std::vector<OutputSpec> outputs = fileOutputs(args, {"csv", "json", "pdf", "kml", "gpx"});
+  for (const char* dir : {"png", "svg"})
+    if (const auto v = args.value(dir)) outputs.push_back({std::string("--") + dir, *v, true});
+  if (const int rc = refuseUnsafeOutputs("export", {input}, outputs, io); rc >= 0) return rc;
   const std::string meta_path = input + "/" + run_files::kMetadata;
   if (is_run && !readRunJson(meta_path, meta, error)) {
     io.err << "strapdown export: " << error << '\n';
@@ -250,27 +262,6 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   }
   if (csv_path) writer.writeHeader(comments);
 
-  if (const auto json = args.value("json")) {
-    bool ok = true;
-    if (is_run) {
-      ok = copyFile(meta_path, *json, error);
-    } else {
-      std::ofstream out(*json, std::ios::binary);
-      out << "{\n  \"format\": \"strapdown-export\",\n  \"software_version\": \"" << STRAPDOWN_VERSION
-          << "\",\n  \"source_file\": " << jsonQuote(input)
-          << ",\n  \"initial\": {\"lat_deg\": " << num(lla[0]) << ", \"lon_deg\": " << num(lla[1]) << ", \"height_m\": "
-          << num(lla[2]) << ", \"vel_n_m_s\": [" << num(vel[0]) << ", " << num(vel[1]) << ", " << num(vel[2])
-          << "], \"roll_deg\": " << num(rpy[0]) << ", \"pitch_deg\": " << num(rpy[1]) << ", \"yaw_deg\": " << num(rpy[2])
-          << "},\n  \"annotations\": []\n}\n";
-      out.flush();
-      if (!out) ok = false, error = *json + ": cannot write";
-    }
-    if (!ok) {
-      io.err << "strapdown export: " << error << '\n';
-      return kExitInput;
-    }
-  }
-
   // Second pass: process, matching each final output to its sample (one output per sample, in order).
   struct Pending {
     ImuSample sample;
@@ -326,16 +317,38 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     for (std::size_t i = 0; i < kept_samples.size(); ++i) emitRow(kept_samples[i], kept[i + 1]);
   }
   printReaderMessages(io.err, "strapdown export", *reader);
-  if (csv_path && !writer.close()) {
-    io.err << "strapdown export: " << writer.error() << '\n';
-    return kExitInput;
-  }
+  // A failure leaves no CSV: the writer is dropped uncommitted (core/io/output_file.hpp).
   if (reader->stoppedOnError()) return kExitInput;
   if (rows == 0) {
     io.err << "strapdown export: " << input << ": no samples with time_s in [" << num(from_s) << ", " << num(to_s)
            << "] (the input covers " << num(times.front()) << " .. " << num(times.back()) << " s)\n";
     return kExitInput;
   }
+  if (csv_path && !writer.close()) {
+    io.err << "strapdown export: " << writer.error() << '\n';
+    return kExitInput;
+  }
+  // The metadata after the CSV: a failed CSV leaves neither.
+  if (const auto json = args.value("json")) {
+    bool ok = true;
+    if (is_run) {
+      ok = copyFile(meta_path, *json, error);
+    } else {
+      std::ostringstream out;
+      out << "{\n  \"format\": \"strapdown-export\",\n  \"software_version\": \"" << STRAPDOWN_VERSION
+          << "\",\n  \"source_file\": " << jsonQuote(input)
+          << ",\n  \"initial\": {\"lat_deg\": " << num(lla[0]) << ", \"lon_deg\": " << num(lla[1]) << ", \"height_m\": "
+          << num(lla[2]) << ", \"vel_n_m_s\": [" << num(vel[0]) << ", " << num(vel[1]) << ", " << num(vel[2])
+          << "], \"roll_deg\": " << num(rpy[0]) << ", \"pitch_deg\": " << num(rpy[1]) << ", \"yaw_deg\": " << num(rpy[2])
+          << "},\n  \"annotations\": []\n}\n";
+      ok = saveText(*json, out.str(), error);
+    }
+    if (!ok) {
+      io.err << "strapdown export: " << error << '\n';
+      return kExitInput;
+    }
+  }
+
   io.out << "exported     " << rows << " rows of " << times.size() << " samples" << (csv_path ? " to " + *csv_path : "")
          << "\nannotations  " << meta.annotations.size() << "\n";
 
@@ -369,8 +382,16 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     }
     QString qerror;
     if (pdf_path) {
-      if (!report::writePdfReport(data, QString::fromStdString(*pdf_path), &qerror)) {
+      // Written to a partial file and renamed, as every other output (core/io/output_file.hpp).
+      const std::string partial = partialPathFor(*pdf_path);
+      const std::string target = partial.empty() ? *pdf_path : partial;
+      if (!report::writePdfReport(data, QString::fromStdString(target), &qerror)) {
+        if (!partial.empty()) std::remove(partial.c_str());
         io.err << "strapdown export: " << qerror.toStdString() << '\n';
+        return kExitInput;
+      }
+      if (!partial.empty() && !renameIntoPlace(partial, *pdf_path, error)) {
+        io.err << "strapdown export: " << error << '\n';
         return kExitInput;
       }
       io.out << "report       " << *pdf_path << '\n';

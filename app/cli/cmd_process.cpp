@@ -9,6 +9,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/initial_state_options.hpp"
 #include "app/cli/input_options.hpp"
+#include "app/cli/output_check.hpp"
 #include "core/io/nav_csv_writer.hpp"
 #include "core/io/reader_factory.hpp"
 #include "core/nav/units.hpp"
@@ -50,7 +51,8 @@ examples:
       --init-rpy 0,0,345 --output solution.csv
   strapdown process cart.txt --init-lla 40.75,-89.67,250 --aiding zupt+nhc --smooth --output cart.csv
 
-exit codes: 0 done, 1 unreadable input (or --on-error stop hit) or unwritable output, 2 usage error
+exit codes: 0 done, 1 unreadable input (or --on-error stop hit), unwritable output or an output that
+is an input (nothing is written then), 2 usage error
 (missing or bad option, unknown format).
 )";
 
@@ -106,6 +108,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   const bool aided = options.aiding != AidingMode::None;
 
   const ReaderOptions ro = readerOptionsFrom(args);
+  if (const int rc = refuseUnsafeOutputs("process", {input}, fileOutputs(args, {"output"}), io); rc >= 0) return rc;
   std::string error;
   auto reader = openReader(input, ro, error);
   if (!reader) {
@@ -155,13 +158,14 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
     }
   }
   printReaderMessages(io.err, "strapdown process", *reader);
-  if (writer && !writer->close()) {
-    io.err << "strapdown process: " << writer->error() << '\n';
-    return kExitInput;
-  }
+  // A failure leaves no solution file: the writer is dropped uncommitted (core/io/output_file.hpp).
   if (reader->stoppedOnError()) return kExitInput;
   if (!pipeline) {
     io.err << "strapdown process: " << input << ": no samples to process\n";
+    return kExitInput;
+  }
+  if (writer && !writer->close()) {
+    io.err << "strapdown process: " << writer->error() << '\n';
     return kExitInput;
   }
   if (reader->problems().count() > 0) {

@@ -9,6 +9,7 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/output_check.hpp"
 #include "core/io/nav_csv_writer.hpp"
 #include "core/io/sample_writer.hpp"
 #include "core/nav/units.hpp"
@@ -185,6 +186,8 @@ int runSimulate(const std::vector<std::string>& argv, Io io) {
                 units::radToDeg(e0.yaw_rad));
   wo.header_comments.emplace_back(line);
 
+  if (const int rc = refuseUnsafeOutputs("simulate", {}, fileOutputs(args, {"output", "truth"}), io); rc >= 0)
+    return rc;
   auto writer = openWriter(output, wo, error);
   if (!writer) {
     io.err << "strapdown simulate: " << error << '\n';

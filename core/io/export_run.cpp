@@ -177,16 +177,11 @@ ExportCsvWriter::ExportCsvWriter(const std::string& path, std::vector<std::strin
     return;
   }
   if (path.empty()) return;  // validation only
-  if (path == "-") {
-    file_ = stdout;
-  } else {
-    file_ = std::fopen(path.c_str(), "w");
-    owns_ = true;
-  }
-  if (!file_) error_ = path + ": cannot open for writing: " + std::strerror(errno);
+  if (!out_.open(path)) error_ = out_.error();
+  file_ = out_.get();
 }
 
-ExportCsvWriter::~ExportCsvWriter() { close(); }
+ExportCsvWriter::~ExportCsvWriter() = default;
 
 void ExportCsvWriter::writeHeader(const std::vector<std::string>& comments) {
   if (!ok()) return;
@@ -245,6 +240,6 @@ void ExportCsvWriter::write(const ExportRow& row) {
   if (std::fputs(line_.c_str(), file_) < 0) failed_ = true;
 }
 
-bool ExportCsvWriter::close() { return closeOutput(file_, owns_, failed_, error_, path_); }
+bool ExportCsvWriter::close() { return closeOutput(out_, file_, failed_, error_); }
 
 }  // namespace sd

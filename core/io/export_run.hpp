@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/io/export_json.hpp"
+#include "core/io/output_file.hpp"
 #include "core/nav/imu_sample.hpp"
 #include "core/nav/rotation.hpp"
 #include "core/pipeline/pipeline.hpp"
@@ -73,11 +74,12 @@ class ExportCsvWriter {
   void writeHeader(const std::vector<std::string>& comments);
   // Rows must come in time order (attitude goes through an EulerTracker, continuous through loops).
   void write(const ExportRow& row);
+  // Commits the file (renamed into place); without it the destructor leaves no file behind.
   bool close();
 
  private:
-  std::FILE* file_ = nullptr;
-  bool owns_ = false;
+  OutputFile out_;
+  std::FILE* file_ = nullptr;  // out_.get() while open
   bool failed_ = false;
   std::string path_, error_;
   std::vector<int> ids_;

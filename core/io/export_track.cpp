@@ -4,7 +4,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
+
+#include "core/io/output_file.hpp"
 
 namespace sd {
 
@@ -32,12 +33,11 @@ std::string when(const ExportAnnotation& a) {
 }
 
 bool save(const std::string& path, const std::string& text, std::string& error) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) return error = path + ": cannot open for writing: " + std::strerror(errno), false;
-  out << text;
-  out.flush();
-  if (!out) return error = path + ": write failed", false;
-  return true;
+  OutputFile out;
+  if (out.open(path, true) && out.check(std::fwrite(text.data(), 1, text.size(), out.get()) == text.size()) &&
+      out.commit())
+    return true;
+  return error = out.error(), false;
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 #pragma once
-// Base of the file writers: owns the FILE ("-" is stdout), turns stdio failures into error().
+// Base of the file writers: owns the output (core/io/output_file.hpp: "-" is stdout, a file appears only
+// when close() commits it), turns stdio failures into error().
 
 #include <cstdio>
 #include <string>
 
+#include "core/io/output_file.hpp"
 #include "core/io/sample_writer.hpp"
 
 namespace sd {
@@ -20,11 +22,11 @@ class FileSampleWriter : public SampleWriter {
   FileSampleWriter(const std::string& path, bool binary);
   // Records a failed stdio call (n < 0 or short write); returns ok().
   bool check(bool good);
-  std::FILE* file_ = nullptr;
+  std::FILE* file_ = nullptr;  // out_.get() while open
   std::string path_;
 
  private:
-  bool owns_ = true;
+  OutputFile out_;
 };
 
 // Rates of a sample for writers of rate formats: the source's, or the increments' interval means.

@@ -18,23 +18,18 @@ OutputAttitudeDeg outputAttitudeDeg(const EulerAngles& e) {
 
 NavCsvWriter::NavCsvWriter(const std::string& path, std::vector<std::string> extra_columns)
     : path_(path), extra_count_(extra_columns.size()) {
-  if (path == "-") {
-    file_ = stdout;
-  } else {
-    file_ = std::fopen(path.c_str(), "w");
-    owns_ = true;
-  }
-  if (!file_) {
-    error_ = path + ": cannot open for writing: " + std::strerror(errno);
+  if (!out_.open(path)) {
+    error_ = out_.error();
     return;
   }
+  file_ = out_.get();
   std::string header = "time_s,lat_deg,lon_deg,height_m,vel_n_m_s,vel_e_m_s,vel_d_m_s,roll_deg,pitch_deg,yaw_deg";
   for (const auto& c : extra_columns) header += "," + c;
   header += '\n';
   if (std::fputs(header.c_str(), file_) < 0) failed_ = true;
 }
 
-NavCsvWriter::~NavCsvWriter() { close(); }
+NavCsvWriter::~NavCsvWriter() = default;
 
 void NavCsvWriter::write(const NavState& s, const std::vector<double>& extra) {
   if (!ok()) return;
@@ -49,6 +44,6 @@ void NavCsvWriter::write(const NavState& s, const std::vector<double>& extra) {
   if (n < 0 || std::fputc('\n', file_) == EOF) failed_ = true;
 }
 
-bool NavCsvWriter::close() { return closeOutput(file_, owns_, failed_, error_, path_); }
+bool NavCsvWriter::close() { return closeOutput(out_, file_, failed_, error_); }
 
 }  // namespace sd

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/output_file.hpp"
 #include "core/nav/nav_state.hpp"
 #include "core/nav/rotation.hpp"
 
@@ -34,12 +35,13 @@ class NavCsvWriter {
 
   // Writes one row; `extra` must hold one value per extra column (printed with %.9g).
   void write(const NavState& s, const std::vector<double>& extra = {});
-  // Flushes and closes; returns false (with error()) when anything failed to reach the disk.
+  // Flushes, closes and renames the file into place; returns false (with error()) when anything failed
+  // to reach the disk. Without close() (an error path) the destructor leaves no file behind.
   bool close();
 
  private:
-  std::FILE* file_ = nullptr;
-  bool owns_ = false;
+  OutputFile out_;
+  std::FILE* file_ = nullptr;  // out_.get() while open
   bool failed_ = false;
   std::string path_, error_;
   EulerTracker tracker_;

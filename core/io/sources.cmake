@@ -1,5 +1,6 @@
 list(APPEND STRAPDOWN_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/input_problem.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/output_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/line_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/increments_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/increments_writer.cpp
