@@ -30,6 +30,7 @@
 #include "ui/plot/time_plot.hpp"
 #include "ui/plot/track_view.hpp"
 #include "ui/reprocess_worker.hpp"
+#include "ui/run_recovery.hpp"
 #include "ui/session_model.hpp"
 #include "ui/settings_panel.hpp"
 #include "ui/source_panel.hpp"
@@ -173,6 +174,7 @@ void MainWindow::openFile(const QString& path) {
   axis_->showAll();
   if (persist_) QSettings().setValue(QStringLiteral("window/last_file"), path);
   rerun();
+  offerRunRecovery(this, path, [this, path] { openFile(path); });
 }
 
 QString MainWindow::lastFile() const { return QSettings().value(QStringLiteral("window/last_file")).toString(); }

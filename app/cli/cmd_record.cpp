@@ -15,6 +15,8 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/commands.hpp"
+#include "core/io/run_format.hpp"
+#include "core/io/run_reader.hpp"
 #include "core/live/live_controller.hpp"
 #include "core/nav/units.hpp"
 
@@ -48,6 +50,19 @@ examples:
 exit codes: 0 recorded and closed; 1 the run could not be written; 2 usage error; 3 device or link
 failure.
 )";
+
+// After a failed start (no port, no answer) the folder holds only an empty run; removing it lets the
+// retry use the same name. Only the run's own files are removed, and the folder (unless it was there
+// before, empty) only when that empties it.
+bool removeEmptyRun(const std::string& dir, bool keep_folder) {
+  ImuSample s;
+  if (RunReader(dir).next(s)) return false;  // a sample was written: keep the run
+  std::error_code ec;
+  for (const char* name : {run_files::kSamples, run_files::kRaw, run_files::kRawChunks, run_files::kEvents,
+                           run_files::kMetadata})
+    std::filesystem::remove(std::filesystem::path(dir) / name, ec);
+  return std::filesystem::is_empty(dir, ec) && (keep_folder || std::filesystem::remove(dir, ec));
+}
 
 std::atomic<int> g_stop_signal{0};
 extern "C" void strapdownRecordOnStopSignal(int sig) { g_stop_signal.store(sig); }
@@ -86,7 +101,8 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
     request.pipeline.initial.setAttitude({units::degToRad(r[0]), units::degToRad(r[1]), units::degToRad(r[2])});
   }
   std::error_code ec;
-  if (std::filesystem::exists(request.record_dir, ec) && !std::filesystem::is_empty(request.record_dir, ec)) {
+  const bool folder_existed = std::filesystem::exists(request.record_dir, ec);
+  if (folder_existed && !std::filesystem::is_empty(request.record_dir, ec)) {
     io.err << "strapdown record: " << request.record_dir << ": already exists (a run is never overwritten)\n";
     return kExitInput;
   }
@@ -151,7 +167,11 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
 
-  const RunInfo info = inspectRun(request.record_dir);
+  RunInfo info = inspectRun(request.record_dir);
+  if (!error.isEmpty() && !got_samples && removeEmptyRun(request.record_dir, folder_existed)) {
+    io.err << "strapdown record: " << request.record_dir << ": nothing was recorded; the empty run was removed\n";
+    info = RunInfo{};
+  }
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "run          %s (%s)\nsamples      %llu\nlost         %llu packets, %llu checksum failures, "

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <optional>
 
+#include "core/io/text_fields.hpp"
 #include "core/nav/units.hpp"
 
 namespace sd {
@@ -164,7 +165,7 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
       spec.axis = axis;
       break;
     }
-    const std::string column = "column " + std::to_string(c + 1) + " '" + names[c] + "'";
+    const std::string column = "column " + std::to_string(c + 1) + " '" + text::echo(names[c]);
     if (spec.quantity == Quantity::Ignore) {
       map.ignored.push_back(names[c]);
       map.columns.push_back(spec);
@@ -197,7 +198,7 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
     }
     if (*slot >= 0) {
       error = column + ": the same quantity as column " + std::to_string(*slot + 1) + " '" +
-              names[static_cast<std::size_t>(*slot)] + "'";
+              text::echo(names[static_cast<std::size_t>(*slot)]);
       return false;
     }
     *slot = static_cast<int>(c);

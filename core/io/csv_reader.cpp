@@ -103,8 +103,7 @@ TextSampleReader::Row CsvReader::parseLine(std::string_view line, ImuSample& s, 
       return true;
     }
     reason = "column " + std::to_string(c + 1) +
-             (st == text::NumberStatus::NotFinite ? ": non-finite value '" : ": not a number: '") + std::string(f[c]) +
-             "'";
+             (st == text::NumberStatus::NotFinite ? ": non-finite value '" : ": not a number: '") + text::echo(f[c]);
     return false;
   };
   double v[7];

@@ -27,7 +27,7 @@ TextSampleReader::Row GyroViewReader::parseLine(std::string_view line, ImuSample
   if (row.bad < 9) {  // the optional extra column is not looked at
     reason = "column " + std::to_string(row.bad + 1) +
              (row.status == text::NumberStatus::NotFinite ? ": non-finite value '" : ": not a number: '") +
-             std::string(row.bad_text) + "'";
+             text::echo(row.bad_text);
     return Row::Bad;
   }
   s.time_s = v[0];

@@ -34,7 +34,7 @@ bool IncrementsReader::readRow(ImuSample& s) {
       if (st != text::NumberStatus::Ok) {
         ok = false;
         const std::string what = st == text::NumberStatus::NotFinite ? "non-finite value '" : "not a number: '";
-        if (!problem("column " + std::to_string(i + 1) + ": " + what + std::string(f[i]) + "'")) return false;
+        if (!problem("column " + std::to_string(i + 1) + ": " + what + text::echo(f[i]))) return false;
       }
     }
     if (!ok) continue;

@@ -1,9 +1,12 @@
 #include "core/io/reader_factory.hpp"
 
+#include "core/io/output_file.hpp"
 #include "core/io/run_format.hpp"
 #include "core/io/run_reader.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <string_view>
 
 #include "core/io/csv_reader.hpp"
@@ -44,7 +47,7 @@ std::size_t numericFields(std::string_view line) {
 std::string detectFormat(const std::string& path, std::string& error) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) {
-    error = path + ": cannot open file";
+    error = path + ": cannot open file: " + std::strerror(errno);
     return {};
   }
   std::string head(kSniffBytes, '\0');
@@ -110,6 +113,11 @@ std::unique_ptr<SampleReader> openReader(const std::string& path, const ReaderOp
   std::string format = options.format;
   // A recorded run is a folder (docs/run-format.md); its samples are read back losslessly.
   if (format == "run" || (format == "auto" && isRunFolder(path))) return openRunReader(path, error);
+  // The system's reason before any reader guesses (a directory would read as an empty file).
+  if (const std::string why = unreadableReason(path); !why.empty()) {
+    error = path + (why == "is a directory" ? ": is a directory, not a run folder (no run.json in it)" : ": cannot open: " + why);
+    return nullptr;
+  }
   if (format == "auto") {
     format = detectFormat(path, error);
     if (format.empty()) return nullptr;

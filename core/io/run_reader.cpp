@@ -1,6 +1,8 @@
 #include "core/io/run_reader.hpp"
 
 #include <charconv>
+#include <fstream>
+#include <sstream>
 #include <string_view>
 
 namespace sd {
@@ -22,6 +24,17 @@ bool parseInt(std::string_view f, Int& v) {
   return r.ec == std::errc() && r.ptr == f.data() + f.size();
 }
 
+// The line of run.json holding "state", for the interrupted-run warning (1 when not found).
+std::size_t stateLine(const std::string& meta_path) {
+  std::ifstream in(meta_path, std::ios::binary);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (line.find("\"state\"") != std::string::npos) return n;
+  }
+  return 1;
+}
+
 }  // namespace
 
 RunReader::RunReader(const std::string& run_dir, ErrorPolicy policy) {
@@ -31,6 +44,14 @@ RunReader::RunReader(const std::string& run_dir, ErrorPolicy policy) {
   if (!info_.valid) {
     failOpen(info_.error);
     return;
+  }
+  if (info_.interrupted) {
+    // Said by every command that reads a run (convert, export, process), so nobody takes a cut-off run
+    // for a whole one.
+    const std::string meta = run_dir + "/" + run_files::kMetadata;
+    warn({meta, stateLine(meta), 0,
+          "interrupted recording: state is still \"recording\" (the recorder never closed it: a crash, kill or "
+          "power loss); read up to where it stops. Recover it by opening it in strapdown-studio"});
   }
   lines_ = std::make_unique<LineReader>(source_name_);
   if (!lines_->isOpen()) {

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace sd::text {
@@ -33,6 +34,18 @@ inline std::size_t splitFields(std::string_view line, std::string_view* out, std
     i = j;
   }
   return n;
+}
+
+// A field as messages echo it: whole when short, else its first 40 bytes and its length, so a 10 MB
+// token makes a one-line message (control bytes as '?', so a message stays one line).
+inline std::string echo(std::string_view field) {
+  constexpr std::size_t kMax = 40;
+  std::string out(field.substr(0, kMax));
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20) c = '?';
+  if (field.size() > kMax) out += "...' (" + std::to_string(field.size()) + " bytes)";
+  else out += "'";
+  return out;
 }
 
 enum class NumberStatus { Ok, NotANumber, NotFinite };
