@@ -17,14 +17,17 @@
 #include <cstdlib>
 
 #include "tests/aiding/zupt_harness.hpp"
+#include "tests/sanitizer_scale.hpp"
 
 using namespace sd;
 
 namespace {
 constexpr int kDefaultSeeds = 20;
+// Under the sanitizers 4 seeds: the runs still go through every line (what the sanitizers check), the
+// band guards, tuned for 20 seeds, are skipped (kGuards).
 const int kSeeds = [] {
   const char* s = std::getenv("STRAPDOWN_NEES_SEEDS");
-  const int n = s ? std::atoi(s) : kDefaultSeeds;
+  const int n = s ? std::atoi(s) : test::sanitizerScaled(kDefaultSeeds, 4);
   return n >= 2 ? n : kDefaultSeeds;
 }();
 const bool kGuards = kSeeds == kDefaultSeeds;

@@ -6,11 +6,14 @@
 #include <algorithm>
 
 #include "tests/aiding/zupt_harness.hpp"
+#include "tests/sanitizer_scale.hpp"
 
 using namespace sd;
 
 namespace {
-constexpr int kSeeds = 20;
+// The first 5 seeds under the sanitizers: every bound below is a worst case or a median, which the
+// subset must meet as well.
+constexpr int kSeeds = test::sanitizerScaled(20, 5);
 
 struct Summary {
   std::vector<double> final_m, nees, mean_m, mean_sigma_m;
@@ -45,7 +48,7 @@ TEST(ZuptProof, SeedPushReturnsToStartWithinCentimetres) {
   const Summary free = runSeeds(c);
   const double med = test::median(aided.final_m);
   const double worst = *std::max_element(aided.final_m.begin(), aided.final_m.end());
-  std::printf("seed_push, 20 seeds: ZUPT median %.4f m, worst %.4f m; no aiding median %.1f m, best %.1f m\n", med,
+  std::printf("seed_push, %d seeds: ZUPT median %.4f m, worst %.4f m; no aiding median %.1f m, best %.1f m\n", kSeeds, med,
               worst, test::median(free.final_m), *std::min_element(free.final_m.begin(), free.final_m.end()));
   EXPECT_LE(med, 0.05);
   EXPECT_LE(worst, 0.15);
@@ -78,9 +81,9 @@ void rectangleProof(AidingMode aiding, const char* name) {
   const double path_m = s.path_m;
   const double med = test::median(s.final_m) / path_m, p95 = test::percentile(s.final_m, 0.95) / path_m;
   std::printf(
-      "rectangle %s, 20 seeds: median %.2f %%, p95 %.2f %%, worst %.2f %% of %.0f m; mean NEES median %.1f; "
+      "rectangle %s, %d seeds: median %.2f %%, p95 %.2f %%, worst %.2f %% of %.0f m; mean NEES median %.1f; "
       "heading across a 1.5 s stop: largest change %.2f deg, largest growth of |error| %.2f deg\n",
-      name, 100 * med, 100 * p95, 100 * *std::max_element(s.final_m.begin(), s.final_m.end()) / path_m, path_m,
+      name, kSeeds, 100 * med, 100 * p95, 100 * *std::max_element(s.final_m.begin(), s.final_m.end()) / path_m, path_m,
       test::median(s.nees), s.max_stop_yaw_drift_deg, s.max_stop_yaw_growth_deg);
   EXPECT_LE(med, 0.02);
   EXPECT_LE(p95, 0.04);
@@ -110,9 +113,9 @@ TEST(ZuptProof, RectangleLoopSmoothed) {
   const Summary s = runSeeds(c);
   const double med = test::median(s.final_m) / s.path_m, p95 = test::percentile(s.final_m, 0.95) / s.path_m;
   std::printf(
-      "rectangle zupt+nhc smoothed, 20 seeds: final median %.2f %%, p95 %.2f %% of %.0f m; mean error over "
+      "rectangle zupt+nhc smoothed, %d seeds: final median %.2f %%, p95 %.2f %% of %.0f m; mean error over "
       "the run, median of seeds: %.3f m smoothed vs %.3f m forward; mean 1-sigma %.3f m vs %.3f m\n",
-      100 * med, 100 * p95, s.path_m, test::median(s.mean_m), test::median(forward.mean_m),
+      kSeeds, 100 * med, 100 * p95, s.path_m, test::median(s.mean_m), test::median(forward.mean_m),
       test::median(s.mean_sigma_m), test::median(forward.mean_sigma_m));
   EXPECT_LE(med, 0.02);
   EXPECT_LE(p95, 0.04);

@@ -10,6 +10,14 @@
 
 #include "core/io/run_format.hpp"
 #include "tests/live/live_test_util.hpp"
+#include "tests/sanitizer_scale.hpp"
+
+#ifdef STRAPDOWN_SANITIZED
+// AddressSanitizer keeps freed blocks in a quarantine (256 MiB by default) before reusing them, so the
+// resident set grows with every allocation until it is full: the "memory flat" check would measure the
+// quarantine. 8 MiB keeps use-after-free detection for recent frees and the limit below meaningful.
+extern "C" const char* __asan_default_options() { return "quarantine_size_mb=8"; }
+#endif
 
 namespace sd {
 namespace {
@@ -50,7 +58,7 @@ TEST(LiveSoak, TenMinutesAtFullSpeedNoSampleLostMemoryFlat) {
   r.record_dir = run;
   const std::int64_t t0 = live::steadyNowNs();
   c.start(r);
-  ASSERT_TRUE(test::waitFor([&] { return log.final_seen; }, 120000));
+  ASSERT_TRUE(test::waitFor([&] { return log.final_seen; }, test::sanitizerScaled(120000, 600000)));
   const double wall_s = static_cast<double>(live::steadyNowNs() - t0) * 1e-9;
   rss_end = residentMiB();
   ASSERT_TRUE(c.shutdown(5000));
@@ -66,8 +74,12 @@ TEST(LiveSoak, TenMinutesAtFullSpeedNoSampleLostMemoryFlat) {
   // whatever the recorder has not written yet (bounded by back-pressure; ~300 B a sample, 47k seen on a
   // loaded machine). 16 MiB of allocator noise on top of that backlog, but not per-sample growth
   // (124,200 samples x ~300 B = 36 MiB).
+  // Under the sanitizers a block carries a redzone and 1/8 of shadow (x1.5 for blocks of this size) and
+  // the quarantine above holds up to 8 MiB of freed ones: 8 MiB more and x1.5 on the backlog. A
+  // per-sample leak is inflated the same way (36 -> 54 MiB), so the limit still catches it.
   const double backlog_mib = static_cast<double>(max_backlog) * 300.0 / (1024.0 * 1024.0);
-  EXPECT_LT(rss_end - rss_quarter, 16.0 + backlog_mib) << rss_quarter << " -> " << rss_end << " MiB";
+  const double limit_mib = test::kSanitized ? 24.0 + 1.5 * backlog_mib : 16.0 + backlog_mib;
+  EXPECT_LT(rss_end - rss_quarter, limit_mib) << rss_quarter << " -> " << rss_end << " MiB";
   std::printf("    soak: %zu samples in %.2f s (%.0f samples/s incl. recording); RSS %.1f -> %.1f MiB; "
               "max queue %llu batches, max recorder backlog %llu samples\n",
               n, wall_s, static_cast<double>(n) / wall_s, rss_quarter, rss_end,

@@ -139,7 +139,11 @@ TimePlot::TimePlot(TimeAxis* axis, const QString& y_title, const QString& unit, 
   c->legend()->hide();
   c->setBackgroundRoundness(0);
   c->layout()->setContentsMargins(0, 0, 0, 0);
+  QChart* old_chart = chart();
   setChart(c);
+  // QChartView(parent) made a default chart; setChart only releases it (Qt: "the previous chart must be
+  // deleted"), which LeakSanitizer reported once per plot of every window.
+  delete old_chart;
   setRenderHint(QPainter::Antialiasing, false);
   setRubberBand(QChartView::NoRubberBand);
   setMinimumSize(260, 140);

@@ -28,7 +28,11 @@ TrackView::TrackView(const History* history, int north, int east, QWidget* paren
   c->setAnimationOptions(QChart::NoAnimation);
   c->legend()->hide();
   c->layout()->setContentsMargins(0, 0, 0, 0);
+  QChart* old_chart = chart();
   setChart(c);
+  // QChartView(parent) made a default chart; setChart only releases it (Qt: "the previous chart must be
+  // deleted"), which LeakSanitizer reported once per plot of every window.
+  delete old_chart;
   setRenderHint(QPainter::Antialiasing, false);
   setMinimumSize(220, 200);
   track_ = new TraceLayer(c);
