@@ -70,7 +70,7 @@ std::string jsonEscape(const std::string& s) {
 
 int runAlign(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
-                  {"format", "on-error", "init-lla", "window", "min-duration", "init-rpy", "max-heading-sigma",
+                  {"format", "on-error", "axes", "init-lla", "window", "min-duration", "init-rpy", "max-heading-sigma",
                    "gyro-bias-sigma", "budget", "detector", "detector-window", "rest", "multiplier", "gamma", "hold"},
                   {"help", "auto", "json", "no-gyrocompass"});
   if (args.flag("help")) {

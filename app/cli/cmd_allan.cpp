@@ -53,7 +53,7 @@ unsigned parseTerms(const std::string& text) {
 }
 
 int runAllan(const std::vector<std::string>& argv, Io io) {
-  const Args args(argv, {"format", "on-error", "output", "points-per-decade", "max-tau-fraction", "terms"}, {"help"});
+  const Args args(argv, {"format", "on-error", "axes", "output", "points-per-decade", "max-tau-fraction", "terms"}, {"help"});
   if (args.flag("help")) {
     io.out << calib_cli::withOptions(kHelp, calib_cli::kReaderOptionsHelp);
     return kExitOk;

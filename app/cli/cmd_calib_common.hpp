@@ -12,13 +12,15 @@
 #include "app/cli/commands.hpp"
 #include "core/calib/stationary_search.hpp"
 #include "core/io/reader_factory.hpp"
+#include "core/nav/axes_map.hpp"
 #include "core/nav/units.hpp"
 
 namespace sd::cli::calib_cli {
 
 inline const std::string kReaderOptionsHelp =
     "  --format NAME        input format: auto (default), increments\n"
-    "  --on-error POLICY    skip (count bad lines and go on, default) or stop (at the first bad line)\n";
+    "  --on-error POLICY    skip (count bad lines and go on, default) or stop (at the first bad line)\n"
+    "  --axes SPEC          sensor -> body axes, e.g. x,-y,-z for a z-up sensor (rotations only)\n";
 
 inline std::string detectorOptionsHelp(const std::string& window_default, const std::string& multiplier_default) {
   return "  --detector NAME      variance (default), glrt or seed (the 2003 report's 18-sample blocks)\n"
@@ -50,6 +52,12 @@ inline int loadSamples(const std::string& cmd, const Args& args, std::vector<Imu
     else if (*p == "stop") ro.policy = ErrorPolicy::StopAtFirst;
     else throw UsageError("--on-error: expected skip or stop, got '" + *p + "'");
   }
+  std::optional<Eigen::Matrix3d> axes;
+  if (const auto spec = args.value("axes")) {
+    std::string why;
+    axes = parseAxesSpec(*spec, why);
+    if (!axes) throw UsageError(why);
+  }
   std::string error;
   auto reader = openReader(input, ro, error);
   if (!reader) {
@@ -60,6 +68,7 @@ inline int loadSamples(const std::string& cmd, const Args& args, std::vector<Imu
   while (reader->next(s)) {
     if (!s.has(sample_flags::kHasRates)) incrementToRate(s);
     s.flags |= sample_flags::kHasRates;
+    if (axes) applyAxes(s, *axes);
     out.push_back(s);
   }
   for (const auto& p : reader->problems().kept()) io.err << "strapdown " << cmd << ": " << p.message() << '\n';

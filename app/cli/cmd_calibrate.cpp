@@ -34,7 +34,7 @@ exit codes: 0 done, 1 unreadable input or too few static poses, 2 usage error.
 
 int runCalibrate(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
-                  {"format", "on-error", "g", "init-lla", "min-pose", "margin", "detector", "detector-window",
+                  {"format", "on-error", "axes", "g", "init-lla", "min-pose", "margin", "detector", "detector-window",
                    "rest", "multiplier", "gamma", "hold"},
                   {"help"});
   if (args.flag("help")) {

@@ -36,7 +36,7 @@ exit codes: 0 done, 1 unreadable input, no bias capture window or unwritable out
 
 int runDetect(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
-                  {"format", "on-error", "detector", "detector-window", "rest", "multiplier", "gamma", "hold", "output",
+                  {"format", "on-error", "axes", "detector", "detector-window", "rest", "multiplier", "gamma", "hold", "output",
                    "min-segment", "capture", "capture-from"},
                   {"help"});
   if (args.flag("help")) {

@@ -136,6 +136,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   const std::string aiding_name = args.value("aiding").value_or("none");
   ReaderOptions ro = readerOptionsFrom(args);
   ro.columns = args.value("input-columns").value_or("");
+  const auto axes = axesFrom(args);
 
   // The run's metadata (initial state, annotations) when the input is a run folder.
   const bool is_run = isRunFolder(input);
@@ -190,6 +191,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     }
     ImuSample s;
     while (reader->next(s)) {
+      applyAxesOption(axes, s);
       if (!(s.dt_s > 0.0)) continue;  // the Pipeline ignores the others
       times.push_back(s.time_s);
       if (want_report && s.time_s - times.front() < options.rest_capture_s) rest.push_back(s);
@@ -310,6 +312,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   std::size_t index = 0;
   auto* run_reader = dynamic_cast<RunReader*>(reader.get());
   while (reader->next(s)) {
+    applyAxesOption(axes, s);
     if (!(s.dt_s > 0.0)) continue;
     if (!pipeline) {
       options.initial.time_s = s.time_s - s.dt_s;

@@ -106,6 +106,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   const bool aided = options.aiding != AidingMode::None;
 
   const ReaderOptions ro = readerOptionsFrom(args);
+  const auto axes = axesFrom(args);
   std::string error;
   auto reader = openReader(input, ro, error);
   if (!reader) {
@@ -136,6 +137,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
     else if (writer) writer->write(o.nav, aided ? aidedColumns(o) : std::vector<double>{});
   };
   while (reader->next(sample)) {
+    applyAxesOption(axes, sample);
     if (!pipeline) {
       options.initial.time_s = sample.time_s - sample.dt_s;
       pipeline = std::make_unique<Pipeline>(options);

@@ -1,20 +1,23 @@
 #pragma once
-// Options shared by the commands that read IMU files (process, convert, emulate): format, error
-// policy, g, accelerometer sign, DMU ranges, delimited-text columns and units -> ReaderOptions.
+// Options shared by the commands that read IMU files (process, convert, emulate, export): format, error
+// policy, g, accelerometer sign, DMU ranges, delimited-text columns and units -> ReaderOptions; and the
+// sensor -> body axes map (--axes, applied to every sample by applyAxes, also in detect/align/allan/calibrate).
 // Header-only so every cmd_<name>.cpp can use it without a CMake change.
 
+#include <optional>
 #include <ostream>
 #include <set>
 #include <string>
 
 #include "app/cli/args.hpp"
 #include "core/io/reader_factory.hpp"
+#include "core/nav/axes_map.hpp"
 
 namespace sd::cli {
 
 inline const std::set<std::string> kInputOptions = {"format",     "on-error",  "g",         "accel-sign",
                                                     "rate-range", "accel-range", "rate-hz", "columns",
-                                                    "time-unit",  "gyro-unit", "accel-unit"};
+                                                    "time-unit",  "gyro-unit", "accel-unit", "axes"};
 
 inline constexpr const char* kInputOptionsHelp =
     R"(input options:
@@ -31,6 +34,9 @@ inline constexpr const char* kInputOptionsHelp =
   --time-unit U        csv: s, ms, us or ns for the time column
   --gyro-unit U        csv: rad/s, deg/s or deg/h for the rate columns
   --accel-unit U       csv: m/s^2, g or mg for the acceleration columns
+  --axes SPEC          sensor -> body (forward-right-down) axes: for body x,y,z the sensor axis with
+                       sign, e.g. x,-y,-z for a z-up sensor (body y = -sensor y, body z = -sensor z);
+                       rotations only (a reflection is refused); applied to rates and accelerations
 )";
 
 inline std::set<std::string> withInputOptions(std::set<std::string> own) {
@@ -65,6 +71,20 @@ inline ReaderOptions readerOptionsFrom(const Args& args) {
   ro.gyro_unit = args.value("gyro-unit").value_or("");
   ro.accel_unit = args.value("accel-unit").value_or("");
   return ro;
+}
+
+// --axes SPEC as C_body_sensor; nullopt without the option. A bad SPEC is a usage error naming it.
+inline std::optional<Eigen::Matrix3d> axesFrom(const Args& args) {
+  const auto spec = args.value("axes");
+  if (!spec) return std::nullopt;
+  std::string error;
+  auto c = parseAxesSpec(*spec, error);
+  if (!c) throw UsageError(error);
+  return c;
+}
+
+inline void applyAxesOption(const std::optional<Eigen::Matrix3d>& C_body_sensor, ImuSample& s) {
+  if (C_body_sensor) applyAxes(s, *C_body_sensor);
 }
 
 // Prints the reader's rejected lines/packets and its warnings, each "cmd: file:line: reason".

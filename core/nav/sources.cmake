@@ -1,5 +1,6 @@
 list(APPEND STRAPDOWN_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/gravity.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/axes_map.cpp
   ${CMAKE_CURRENT_LIST_DIR}/geodesy.cpp
   ${CMAKE_CURRENT_LIST_DIR}/rotation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/strapdown.cpp
