@@ -5,6 +5,7 @@ add_library(strapdown_ui STATIC
   calibrate_panel.cpp calibrate_panel.hpp
   calibration.cpp calibration.hpp
   export_dialog.cpp export_dialog.hpp
+  import_dialog.cpp import_dialog.hpp
   main_window.cpp main_window.hpp
   main_window_actions.cpp main_window_calibrate.cpp main_window_live.cpp main_window_plots.cpp
   reprocess_worker.cpp reprocess_worker.hpp

@@ -26,6 +26,7 @@
 #include "ui/annotation_model.hpp"
 #include "ui/attitude_indicator.hpp"
 #include "ui/calibrate_panel.hpp"
+#include "ui/import_dialog.hpp"
 #include "ui/plot/time_axis.hpp"
 #include "ui/plot/time_plot.hpp"
 #include "ui/plot/track_view.hpp"
@@ -159,6 +160,21 @@ void MainWindow::buildDocks() {
 }
 
 void MainWindow::openFile(const QString& path) {
+  // A text file whose columns the reader cannot map (no time column, unknown names, a counter):
+  // the operator sees what was detected and says what is missing, instead of a failed run.
+  const ImportPreview preview = previewImport(path.toStdString(), ReaderOptions{});
+  if (preview.needs_mapping && preview.format == "csv" && !preview.columns.empty()) {
+    auto* dialog = new ImportDialog(path, preview, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, path, dialog] { openFileWith(path, dialog->options()); });
+    dialog->open();
+    return;
+  }
+  openFileWith(path, ReaderOptions{});
+}
+
+void MainWindow::openFileWith(const QString& path, const ReaderOptions& reader) {
+  reader_options_ = reader;
   stopLive();
   follow_job_ = 0;
   if (path != path_) {
@@ -191,6 +207,7 @@ void MainWindow::rerun() {
   live_samples_shown_ = false;
   RunRequest r;
   r.path = path_;
+  r.reader = reader_options_;
   r.options = *options;
   r.limit_s = limit_s_;
   file_job_ = reprocessor_->submit(r);

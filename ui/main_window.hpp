@@ -21,6 +21,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/io/reader_factory.hpp"
 #include "core/live/live_types.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "ui/run_export.hpp"
@@ -59,8 +60,13 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(bool persist = true, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Loads and processes a file (any format openReader knows). Errors arrive as runFailed().
+  // Loads and processes a file (any format openReader knows). Errors arrive as runFailed(). A
+  // delimited text file the reader cannot map by itself first shows the import preview
+  // (ui/import_dialog.hpp); the file is read once the operator confirms it.
   void openFile(const QString& path);
+  void openFileWith(const QString& path, const ReaderOptions& reader);
+  // How the current file is read (format, columns, units, sample rate): the import preview's choice.
+  const ReaderOptions& readerOptions() const { return reader_options_; }
   const QString& currentFile() const { return path_; }
   QString lastFile() const;
   // Process only the first `seconds` of data (screenshots); infinity for all.
@@ -185,6 +191,7 @@ class MainWindow : public QMainWindow {
   bool persist_;
   bool dark_ = false;
   QString path_;
+  ReaderOptions reader_options_;
   double limit_s_;
   std::optional<PipelineOptions> last_options_;
   TimeAxis* axis_;

@@ -15,6 +15,7 @@ struct LoadedFile {
   SharedSamples samples;
   quint64 rejected = 0;
   double rate_hz = 0.0;
+  std::string reader_key;  // the reader options it was read with (readerKey)
 };
 
 namespace {
@@ -32,8 +33,14 @@ std::shared_ptr<SessionBatch> newBatch() {
   return b;
 }
 
-std::shared_ptr<const LoadedFile> load(const QString& path, QStringList& problems, QString& error) {
-  ReaderOptions ro;
+// The options that change what a file reads as: a changed mapping re-reads it.
+std::string readerKey(const ReaderOptions& o) {
+  return o.format + "|" + o.columns + "|" + o.time_unit + "|" + o.gyro_unit + "|" + o.accel_unit + "|" +
+         std::to_string(o.sample_rate_hz);
+}
+
+std::shared_ptr<const LoadedFile> load(const QString& path, const ReaderOptions& ro, QStringList& problems,
+                                       QString& error) {
   std::string err;
   auto reader = openReader(path.toStdString(), ro, err);
   if (!reader) {
@@ -43,14 +50,15 @@ std::shared_ptr<const LoadedFile> load(const QString& path, QStringList& problem
   auto f = std::make_shared<LoadedFile>();
   f->path = path;
   f->modified = QFileInfo(path).lastModified();
+  f->reader_key = readerKey(ro);
   const auto log = SampleLog::create();  // grows without doubling copies (an hour is 119 MB)
   ImuSample s;
   bool truncated = false;
   while (!truncated && reader->next(s)) truncated = log->append({&s, 1}) == 0;
-  for (const auto& p : reader->problems().kept()) problems << QString::fromStdString(p.message());
+  // At most 10 in full, then one line per kind (input_problem.hpp), warnings too.
+  for (const auto& line : summarise(reader->problems())) problems << QString::fromStdString(line);
+  for (const auto& line : summarise(reader->warnings())) problems << QStringLiteral("warning: ") + QString::fromStdString(line);
   f->rejected = reader->problems().count();
-  if (f->rejected > static_cast<quint64>(problems.size()))
-    problems << QStringLiteral("... %1 problems in all").arg(f->rejected);
   if (truncated)
     problems << path + QStringLiteral(": longer than %1 samples; the rest is not loaded").arg(SampleLog::kMaxSamples);
   f->samples = log->snapshot();
@@ -72,9 +80,10 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
   QStringList problems;
   SharedSamples samples = request.samples;
   if (!samples) {
-    if (!file_ || file_->path != request.path || file_->modified != QFileInfo(request.path).lastModified()) {
+    if (!file_ || file_->path != request.path || file_->modified != QFileInfo(request.path).lastModified() ||
+        file_->reader_key != readerKey(request.reader)) {
       QString error;
-      file_ = load(request.path, problems, error);
+      file_ = load(request.path, request.reader, problems, error);
       if (!file_) {
         Q_EMIT failed(job, error);
         return;

@@ -19,6 +19,7 @@
 #include <limits>
 #include <memory>
 
+#include "core/io/reader_factory.hpp"
 #include "core/live/live_types.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "ui/sample_log.hpp"
@@ -28,6 +29,7 @@ namespace sd::ui {
 
 struct RunRequest {
   QString path;
+  ReaderOptions reader;  // how to read path (the import preview's choice; default: as detected)
   PipelineOptions options;
   double limit_s = std::numeric_limits<double>::infinity();  // seconds of data from the start
   // Instead of path: these samples (a live session's so far, shared with its SampleLog, not copied);

@@ -70,8 +70,8 @@ std::string jsonEscape(const std::string& s) {
 
 int runAlign(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
-                  {"format", "on-error", "init-lla", "window", "min-duration", "init-rpy", "max-heading-sigma",
-                   "gyro-bias-sigma", "budget", "detector", "detector-window", "rest", "multiplier", "gamma", "hold"},
+                  withInputOptions({"format", "on-error", "init-lla", "window", "min-duration", "init-rpy", "max-heading-sigma",
+                   "gyro-bias-sigma", "budget", "detector", "detector-window", "rest", "multiplier", "gamma", "hold"}),
                   {"help", "auto", "json", "no-gyrocompass"});
   if (args.flag("help")) {
     io.out << calib_cli::withOptions(kHelp, calib_cli::kReaderOptionsHelp + calib_cli::detectorOptionsHelp("1 s of samples", "5"));

@@ -18,7 +18,10 @@ continuous-density units next to per-sample units:
   N  angle / velocity random walk: deg/sqrt(h) (= 60 x deg/sqrt(s)) and per-sample sigma N/sqrt(dt)
   B  bias instability: from the fit, and min(sigma)/0.664 (IEEE convention; raw minimum = 0.664 x it)
   K  rate random walk: deg/h/sqrt(h) and the per-sample bias step K sqrt(dt)
-Refuses fewer than 10,000 samples; warns under 10 minutes (use 2-3 h of rest for B and K).
+N is read on the -1/2 slope region when there is one (else from the fit); each term's tau range is
+printed. Refuses fewer than 10,000 samples; warns under 10 minutes (use 2-3 h of rest for B and K).
+Uneven time stamps (more than 1 % of intervals over 5 % off the median) are resampled onto a uniform
+grid with a message, or refused with --uneven refuse.
 --output writes tau_s,m,terms,adev_gyro_[xyz]_rad_s,adev_accel_[xyz]_m_s2.
 
 options:
@@ -26,6 +29,7 @@ options:
   --points-per-decade N     tau points per decade (default 10)
   --max-tau-fraction F      longest tau as a fraction of the record (default 0.25)
   --terms LIST              terms the fit may use, e.g. N,K (default Q,N,B,K,R)
+  --uneven resample|refuse  what to do with uneven time stamps (default resample)
 
 examples:
   strapdown allan rest_3h.txt --output allan.csv
@@ -53,7 +57,7 @@ unsigned parseTerms(const std::string& text) {
 }
 
 int runAllan(const std::vector<std::string>& argv, Io io) {
-  const Args args(argv, {"format", "on-error", "output", "points-per-decade", "max-tau-fraction", "terms"}, {"help"});
+  const Args args(argv, withInputOptions({"format", "on-error", "output", "points-per-decade", "max-tau-fraction", "terms", "uneven"}), {"help"});
   if (args.flag("help")) {
     io.out << calib_cli::withOptions(kHelp, calib_cli::kReaderOptionsHelp);
     return kExitOk;
@@ -66,6 +70,10 @@ int runAllan(const std::vector<std::string>& argv, Io io) {
   if (!(o.max_tau_fraction > 0 && o.max_tau_fraction <= 0.5))
     throw UsageError("--max-tau-fraction: expected (0, 0.5]");
   if (const auto t = args.value("terms")) o.fit_terms = parseTerms(*t);
+  if (const auto u = args.value("uneven")) {
+    if (*u != "resample" && *u != "refuse") throw UsageError("--uneven: expected resample or refuse, got '" + *u + "'");
+    o.resample_uneven = *u == "resample";
+  }
 
   std::vector<ImuSample> samples;
   if (const int rc = calib_cli::loadSamples("allan", args, samples, io); rc >= 0) return rc;
@@ -76,6 +84,7 @@ int runAllan(const std::vector<std::string>& argv, Io io) {
     return kExitInput;
   }
   if (!r->warning.empty()) io.err << "strapdown allan: warning: " << r->warning << '\n';
+  if (!r->note.empty()) io.err << "strapdown allan: " << args.positional()[0] << ": " << r->note << '\n';
   if (const auto path = args.value("output")) {
     std::FILE* f = std::fopen(path->c_str(), "wb");
     if (!f) {
@@ -118,6 +127,25 @@ int runAllan(const std::vector<std::string>& argv, Io io) {
                   "xyz"[i - 3], f.N * 60.0, f.N / std::sqrt(dt), f.B * mg, f.B_min * mg, f.tau_at_min_s, f.K * 60.0,
                   f.K * std::sqrt(dt));
     io.out << buf;
+  }
+  // Where each figure came from: a term is read where it is the largest part of the fit.
+  io.out << "tau ranges   N: its -1/2 slope region (or where it dominates the fit); B, K: where each dominates\n";
+  for (int i = 0; i < 6; ++i) {
+    const auto& f = r->fit[static_cast<std::size_t>(i)];
+    std::string line = std::string("  ") + (i < 3 ? "gyro " : "accel") + " " + "xyz"[i % 3];
+    auto range = [&](const char* name, double lo, double hi, const char* how) {
+      if (!(hi > 0)) return;
+      std::snprintf(buf, sizeof buf, "  %s %.4g-%.4g s%s", name, lo, hi, how);
+      line += buf;
+    };
+    range("N", f.n_tau_lo_s, f.n_tau_hi_s, f.n_from_slope ? " (slope -1/2)" : " (fit)");
+    range("B", f.dominant_lo_s[2], f.dominant_hi_s[2], "");
+    range("K", f.dominant_lo_s[3], f.dominant_hi_s[3], "");
+    if (f.n_from_slope && f.N_fit > 0) {
+      std::snprintf(buf, sizeof buf, "  (fit N %+.1f %%)", 100.0 * (f.N_fit / f.N - 1.0));
+      line += buf;
+    }
+    io.out << line << '\n';
   }
   return kExitOk;
 }

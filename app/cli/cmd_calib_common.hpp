@@ -10,15 +10,18 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/input_options.hpp"
 #include "core/calib/stationary_search.hpp"
 #include "core/io/reader_factory.hpp"
 #include "core/nav/units.hpp"
 
 namespace sd::cli::calib_cli {
 
-inline const std::string kReaderOptionsHelp =
-    "  --format NAME        input format: auto (default), increments\n"
-    "  --on-error POLICY    skip (count bad lines and go on, default) or stop (at the first bad line)\n";
+// The input options every command that reads a recording shares (app/cli/input_options.hpp).
+inline const std::string kReaderOptionsHelp = [] {
+  const std::string h = kInputOptionsHelp;
+  return h.substr(h.find('\n') + 1);  // without its "input options:" title
+}();
 
 inline std::string detectorOptionsHelp(const std::string& window_default, const std::string& multiplier_default) {
   return "  --detector NAME      variance (default), glrt or seed (the 2003 report's 18-sample blocks)\n"
@@ -40,16 +43,13 @@ inline std::string withOptions(const char* help, const std::string& options) {
 }
 
 // Reads every sample; returns -1 on success or an exit code after printing the reason.
-inline int loadSamples(const std::string& cmd, const Args& args, std::vector<ImuSample>& out, Io io) {
+inline int loadSamples(const std::string& cmd, const Args& args, std::vector<ImuSample>& out, Io io,
+                       bool standard_g_unit = false) {
   if (args.positional().size() != 1) throw UsageError("expected exactly one INPUT file");
   const std::string input = args.positional()[0];
-  ReaderOptions ro;
-  ro.format = args.value("format").value_or("auto");
-  if (const auto p = args.value("on-error")) {
-    if (*p == "skip") ro.policy = ErrorPolicy::SkipAndCount;
-    else if (*p == "stop") ro.policy = ErrorPolicy::StopAtFirst;
-    else throw UsageError("--on-error: expected skip or stop, got '" + *p + "'");
-  }
+  ReaderOptions ro = readerOptionsFrom(args);
+  // calibrate's --g is the local gravity it calibrates against; a file's "g" unit stays the standard one.
+  if (standard_g_unit) ro.g_m_s2 = units::kStandardGravity_m_s2;
   std::string error;
   auto reader = openReader(input, ro, error);
   if (!reader) {
@@ -62,9 +62,7 @@ inline int loadSamples(const std::string& cmd, const Args& args, std::vector<Imu
     s.flags |= sample_flags::kHasRates;
     out.push_back(s);
   }
-  for (const auto& p : reader->problems().kept()) io.err << "strapdown " << cmd << ": " << p.message() << '\n';
-  if (reader->problems().count() > reader->problems().kept().size())
-    io.err << "strapdown " << cmd << ": ... " << reader->problems().count() << " problems in all\n";
+  printReaderMessages(io.err, "strapdown " + cmd, *reader);
   if (reader->stoppedOnError()) return kExitInput;
   if (out.empty()) {
     io.err << "strapdown " << cmd << ": " << input << ": no samples\n";

@@ -34,8 +34,8 @@ exit codes: 0 done, 1 unreadable input or too few static poses, 2 usage error.
 
 int runCalibrate(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
-                  {"format", "on-error", "g", "init-lla", "min-pose", "margin", "detector", "detector-window",
-                   "rest", "multiplier", "gamma", "hold"},
+                  withInputOptions({"format", "on-error", "g", "init-lla", "min-pose", "margin", "detector", "detector-window",
+                   "rest", "multiplier", "gamma", "hold"}),
                   {"help"});
   if (args.flag("help")) {
     io.out << calib_cli::withOptions(kHelp, calib_cli::kReaderOptionsHelp +
@@ -58,7 +58,7 @@ int runCalibrate(const std::vector<std::string>& argv, Io io) {
   if (!(min_pose > 0) || margin < 0) throw UsageError("--min-pose must be positive and --margin non-negative");
 
   std::vector<ImuSample> samples;
-  if (const int rc = calib_cli::loadSamples("calibrate", args, samples, io); rc >= 0) return rc;
+  if (const int rc = calib_cli::loadSamples("calibrate", args, samples, io, true); rc >= 0) return rc;
   const double dt = (samples.back().time_s - samples.front().time_s) /
                     std::max<double>(1.0, static_cast<double>(samples.size() - 1));
   const long half_second = std::max(2L, std::lround(0.5 / std::max(dt, 1e-6)));

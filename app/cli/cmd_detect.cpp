@@ -36,8 +36,8 @@ exit codes: 0 done, 1 unreadable input, no bias capture window or unwritable out
 
 int runDetect(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
-                  {"format", "on-error", "detector", "detector-window", "rest", "multiplier", "gamma", "hold", "output",
-                   "min-segment", "capture", "capture-from"},
+                  withInputOptions({"format", "on-error", "detector", "detector-window", "rest", "multiplier", "gamma", "hold", "output",
+                   "min-segment", "capture", "capture-from"}),
                   {"help"});
   if (args.flag("help")) {
     io.out << calib_cli::withOptions(kHelp, calib_cli::kReaderOptionsHelp + calib_cli::detectorOptionsHelp("17", "2.45: chi2(16) 99.9 % / 16"));

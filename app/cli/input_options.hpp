@@ -14,7 +14,8 @@ namespace sd::cli {
 
 inline const std::set<std::string> kInputOptions = {"format",     "on-error",  "g",         "accel-sign",
                                                     "rate-range", "accel-range", "rate-hz", "columns",
-                                                    "time-unit",  "gyro-unit", "accel-unit"};
+                                                    "time-unit",  "gyro-unit", "accel-unit",
+                                                    "sample-rate", "max-rate", "max-accel"};
 
 inline constexpr const char* kInputOptionsHelp =
     R"(input options:
@@ -31,6 +32,12 @@ inline constexpr const char* kInputOptionsHelp =
   --time-unit U        csv: s, ms, us or ns for the time column
   --gyro-unit U        csv: rad/s, deg/s or deg/h for the rate columns
   --accel-unit U       csv: m/s^2, g or mg for the acceleration columns
+  --sample-rate HZ     csv: the nominal sample rate. Time then comes from the row index when the file
+                       has no time column, from a sample counter column (PacketCounter, index, seq;
+                       never taken as a time), or when the stamps are coarser or more irregular than
+                       1/HZ (said once, with counts)
+  --max-rate DEG_S     text formats: rows with a larger angular rate are bad rows (default 1e5)
+  --max-accel M_S2     text formats: rows with a larger acceleration are bad rows (default 1e4)
 )";
 
 inline std::set<std::string> withInputOptions(std::set<std::string> own) {
@@ -64,17 +71,17 @@ inline ReaderOptions readerOptionsFrom(const Args& args) {
   ro.time_unit = args.value("time-unit").value_or("");
   ro.gyro_unit = args.value("gyro-unit").value_or("");
   ro.accel_unit = args.value("accel-unit").value_or("");
+  if (args.has("sample-rate")) ro.sample_rate_hz = positive("sample-rate", 0.0);
+  ro.range.max_rate_rad_s = units::degToRad(positive("max-rate", units::radToDeg(ro.range.max_rate_rad_s)));
+  ro.range.max_accel_m_s2 = positive("max-accel", ro.range.max_accel_m_s2);
   return ro;
 }
 
-// Prints the reader's rejected lines/packets and its warnings, each "cmd: file:line: reason".
+// Prints the reader's rejected lines/packets and its warnings, each "cmd: file:line: reason": at most
+// 10 of each in full, then one line per kind with its count (core/io/input_problem.hpp).
 inline void printReaderMessages(std::ostream& err, const std::string& cmd, const SampleReader& r) {
-  auto print = [&](const ProblemLog& log, const char* kind) {
-    for (const auto& p : log.kept()) err << cmd << ": " << kind << p.message() << '\n';
-    if (log.count() > log.kept().size()) err << cmd << ": ... " << log.count() << " in all\n";
-  };
-  print(r.problems(), "");
-  print(r.warnings(), "warning: ");
+  for (const auto& line : summarise(r.problems())) err << cmd << ": " << line << '\n';
+  for (const auto& line : summarise(r.warnings())) err << cmd << ": warning: " << line << '\n';
 }
 
 }  // namespace sd::cli

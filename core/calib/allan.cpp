@@ -62,6 +62,49 @@ AllanFit fitAxis(const std::vector<AllanPoint>& pts, int axis, unsigned allowed)
   }
   f.B_min = min_adev / 0.664;
   f.rms_log_residual = std::sqrt(ss / n);
+  for (const auto& p : pts) {
+    int top = -1;
+    double top_v = 0.0;
+    for (int c = 0; c < kTerms; ++c) {
+      const double v = best(c) * basis(c, p.tau_s);
+      if (v > top_v) top_v = v, top = c;
+    }
+    if (top < 0) continue;
+    auto& lo = f.dominant_lo_s[static_cast<std::size_t>(top)];
+    auto& hi = f.dominant_hi_s[static_cast<std::size_t>(top)];
+    if (lo == 0.0 || p.tau_s < lo) lo = p.tau_s;
+    if (p.tau_s > hi) hi = p.tau_s;
+  }
+  f.N_fit = f.N;
+  // The -1/2 slope region: the longest run of points whose local slope (over the neighbours on each
+  // side) is within 0.1 of -1/2; at least 3 points. N = sigma sqrt(tau) there (white noise: exact).
+  std::size_t best_b = 0, best_len = 0;
+  for (std::size_t b = 1; b + 1 < pts.size();) {
+    auto slope = [&](std::size_t i) {
+      const double y0 = pts[i - 1].adev(axis), y1 = pts[i + 1].adev(axis);
+      if (!(y0 > 0) || !(y1 > 0)) return 0.0;
+      return std::log(y1 / y0) / std::log(pts[i + 1].tau_s / pts[i - 1].tau_s);
+    };
+    if (std::abs(slope(b) + 0.5) > 0.1) {
+      ++b;
+      continue;
+    }
+    std::size_t e = b;
+    while (e + 1 < pts.size() - 1 && std::abs(slope(e + 1) + 0.5) <= 0.1) ++e;
+    if (e - b + 1 > best_len) best_len = e - b + 1, best_b = b;
+    b = e + 1;
+  }
+  if (best_len >= 3) {
+    double sum = 0.0;
+    for (std::size_t i = best_b; i < best_b + best_len; ++i) sum += std::log(pts[i].adev(axis) * std::sqrt(pts[i].tau_s));
+    f.N = std::exp(sum / static_cast<double>(best_len));
+    f.n_from_slope = true;
+    f.n_tau_lo_s = pts[best_b].tau_s;
+    f.n_tau_hi_s = pts[best_b + best_len - 1].tau_s;
+  } else {
+    f.n_tau_lo_s = f.dominant_lo_s[1];
+    f.n_tau_hi_s = f.dominant_hi_s[1];
+  }
   return f;
 }
 }  // namespace
@@ -89,6 +132,37 @@ std::optional<AllanResult> allanDeviation(const std::vector<ImuSample>& samples,
   mean_inc /= static_cast<double>(n);
   r.duration_s = sum_dt;
   r.sample_interval_s = sum_dt / static_cast<double>(n);
+  // How even the intervals are.
+  {
+    std::vector<double> dts(n);
+    for (std::size_t k = 0; k < n; ++k) dts[k] = samples[k].dt_s;
+    const auto [mn, mx] = std::minmax_element(dts.begin(), dts.end());
+    r.dt_min_s = *mn;
+    r.dt_max_s = *mx;
+    std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(n / 2), dts.end());
+    r.dt_median_s = dts[n / 2];
+    std::size_t off = 0;
+    for (const auto& smp : samples) off += std::abs(smp.dt_s - r.dt_median_s) > 0.05 * r.dt_median_s ? 1 : 0;
+    r.uneven_fraction = static_cast<double>(off) / static_cast<double>(n);
+  }
+  const bool uneven = r.uneven_fraction > 0.01;
+  if (uneven) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "time stamps are uneven: intervals %.4g-%.4g s, %.1f %% of them more than 5 %% off the median %.4g s",
+                  r.dt_min_s, r.dt_max_s, 100.0 * r.uneven_fraction, r.dt_median_s);
+    if (!o.resample_uneven) {
+      error = std::string(buf) + "; the Allan deviation assumes equal intervals (resample to compute it anyway)";
+      return std::nullopt;
+    }
+    char more[200];
+    std::snprintf(more, sizeof more,
+                  "; angle and velocity were integrated over the true intervals and resampled onto a uniform "
+                  "%.6g s grid (linear interpolation) before the Allan deviation",
+                  r.sample_interval_s);
+    r.note = std::string(buf) + more;
+    r.resampled = true;
+  }
   if (r.duration_s < o.warn_below_s) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
@@ -99,10 +173,36 @@ std::optional<AllanResult> allanDeviation(const std::vector<ImuSample>& samples,
   // Cumulative sums with the mean increment removed (a linear trend: second differences ignore it; it
   // only keeps the numbers small).
   std::vector<Eigen::Matrix<double, 6, 1>> theta(n + 1, Eigen::Matrix<double, 6, 1>::Zero());
-  for (std::size_t k = 0; k < n; ++k) {
-    Eigen::Matrix<double, 6, 1> inc;
-    inc << samples[k].dtheta_rad, samples[k].dvel_m_s;
-    theta[k + 1] = theta[k] + (inc - mean_inc);
+  if (!uneven) {
+    for (std::size_t k = 0; k < n; ++k) {
+      Eigen::Matrix<double, 6, 1> inc;
+      inc << samples[k].dtheta_rad, samples[k].dvel_m_s;
+      theta[k + 1] = theta[k] + (inc - mean_inc);
+    }
+  } else {
+    // Integrated angle and velocity at the true sample ends (a piecewise-linear function of time, since
+    // each rate is its interval's mean), read at t0 + j tau0: the increments a uniform sampler would
+    // have given. The mean rate is removed as a trend in time, as above per sample.
+    const double t0 = samples.front().time_s - samples.front().dt_s;
+    const Eigen::Matrix<double, 6, 1> mean_rate = mean_inc * static_cast<double>(n) / sum_dt;
+    Eigen::Matrix<double, 6, 1> cum_prev = Eigen::Matrix<double, 6, 1>::Zero(), cum = cum_prev;
+    double t_prev = t0, t_end = t0;
+    std::size_t k = 0;
+    for (std::size_t j = 0; j <= n; ++j) {
+      const double tj = t0 + static_cast<double>(j) * r.sample_interval_s;
+      while (k < n && t_end < tj) {
+        Eigen::Matrix<double, 6, 1> inc;
+        inc << samples[k].dtheta_rad, samples[k].dvel_m_s;
+        cum_prev = cum;
+        t_prev = t_end;
+        cum += inc;
+        t_end += samples[k].dt_s;
+        ++k;
+      }
+      const double span = t_end - t_prev;
+      const double a = span > 0.0 ? std::clamp((tj - t_prev) / span, 0.0, 1.0) : 1.0;
+      theta[j] = cum_prev + a * (cum - cum_prev) - mean_rate * (tj - t0);
+    }
   }
   const std::size_t m_max = std::max<std::size_t>(
       1, std::min<std::size_t>(n / 2, static_cast<std::size_t>(o.max_tau_fraction * static_cast<double>(n))));

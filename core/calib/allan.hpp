@@ -25,6 +25,11 @@ struct AllanOptions {
   // Terms the fit may use, bit i for Q, N, B, K, R (i = 0..4). All by default; on a few hours of data B
   // and K trade against each other, so restrict to the terms known to be present when that is known.
   unsigned fit_terms = 0x1f;
+  // Uneven time stamps: when more than 1 % of the intervals are more than 5 % off their median, the
+  // estimator (which assumes equal intervals) is wrong: on the gravity axis each interval's jitter
+  // times g looks like noise (290x too large on a real record). Resample the integrated increments
+  // onto a uniform grid (default), or refuse.
+  bool resample_uneven = true;
 };
 
 inline constexpr unsigned kAllanQ = 1u, kAllanN = 2u, kAllanB = 4u, kAllanK = 8u, kAllanR = 16u;
@@ -40,6 +45,15 @@ struct AllanPoint {
 // B m/s^2, K m/s^2/sqrt(s). Q and R are fitted but rarely meaningful over short records.
 struct AllanFit {
   double Q = 0.0, N = 0.0, B = 0.0, K = 0.0, R = 0.0;
+  // N is read on the -1/2 slope region (sigma(tau) sqrt(tau), log-mean over it) when there is one:
+  // the five-term fit lets a neighbouring term take part of the white noise (N 7-10 % low on real
+  // data). N_fit is the fit's own value; n_from_slope says which one N is.
+  double N_fit = 0.0;
+  bool n_from_slope = false;
+  double n_tau_lo_s = 0.0, n_tau_hi_s = 0.0;  // the taus N came from
+  // Per term Q, N, B, K, R: the tau range where that term is the largest part of the fitted sigma^2
+  // (both 0 when it is nowhere the largest or was not fitted).
+  std::array<double, 5> dominant_lo_s{}, dominant_hi_s{};
   double B_min = 0.0;       // min sigma(tau) / 0.664 (IEEE convention; the raw minimum is B_min * 0.664)
   double tau_at_min_s = 0.0;
   double rms_log_residual = 0.0;  // of the fit, in natural-log units of sigma
@@ -52,6 +66,10 @@ struct AllanResult {
   double duration_s = 0.0;
   std::size_t samples = 0;
   std::string warning;  // non-empty when the record is short
+  std::string note;     // non-empty when the time stamps were uneven and the series was resampled
+  bool resampled = false;
+  double dt_min_s = 0.0, dt_max_s = 0.0, dt_median_s = 0.0;
+  double uneven_fraction = 0.0;  // intervals more than 5 % off the median
 };
 
 // nullopt with `error` set when the input is too short or has no time base.

@@ -85,6 +85,7 @@ const Stem kStems[] = {
     {"w_rs_s", Quantity::Gyro, true},           {"rate", Quantity::Gyro, true},
     {"w", Quantity::Gyro, true},                {"g", Quantity::Gyro, true},
     {"accelerometer", Quantity::Accel, true},   {"specific_force", Quantity::Accel, true},
+    {"acceleration", Quantity::Accel, true},
     {"accel", Quantity::Accel, true},           {"acc", Quantity::Accel, true},
     {"a_rs_s", Quantity::Accel, true},          {"a", Quantity::Accel, true},
     {"f", Quantity::Accel, true},               {"delta_theta", Quantity::Dtheta, true},
@@ -94,7 +95,20 @@ const Stem kStems[] = {
     {"time", Quantity::Time, false},            {"gtime", Quantity::Time, false},
     {"t", Quantity::Time, false},               {"temperature", Quantity::Temperature, false},
     {"temp", Quantity::Temperature, false},     {"flags", Quantity::Flags, false},
+    {"packet_counter", Quantity::Counter, false}, {"packetcounter", Quantity::Counter, false},
+    {"sample_counter", Quantity::Counter, false}, {"sample_index", Quantity::Counter, false},
+    {"counter", Quantity::Counter, false},      {"index", Quantity::Counter, false},
+    {"sequence", Quantity::Counter, false},     {"seq", Quantity::Counter, false},
+    {"count", Quantity::Counter, false},        {"sample", Quantity::Counter, false},
 };
+
+// Words before a stem that change what it measures: "FreeAcc" is acceleration without gravity, not
+// specific force; a gravity or orientation column is no sensor reading.
+bool qualifierChangesMeaning(std::string_view word) {
+  for (const char* w : {"free", "delta", "gravity", "orientation", "euler", "quat", "quaternion", "mag", "magnetometer"})
+    if (word == w) return true;
+  return false;
+}
 
 // Matches base = stem [ '_' ] [axis] [ '_' unit ]; returns the unit suffix through `suffix`.
 bool matchStem(const std::string& base, const Stem& st, int& axis, std::string& suffix) {
@@ -121,6 +135,7 @@ bool matchStem(const std::string& base, const Stem& st, int& axis, std::string& 
 std::vector<std::string> splitHeader(std::string_view line) {
   std::vector<std::string> out;
   const char delim = line.find(',') != std::string_view::npos    ? ','
+                     : line.find(';') != std::string_view::npos  ? ';'
                      : line.find('\t') != std::string_view::npos ? '\t'
                                                                  : ' ';
   std::size_t i = 0;
@@ -131,7 +146,32 @@ std::vector<std::string> splitHeader(std::string_view line) {
     if (!(delim == ' ' && f.empty())) out.emplace_back(f);
     i = j + 1;
   }
+  while (!out.empty() && out.back().empty()) out.pop_back();
   return out;
+}
+
+std::vector<std::string> headerNames(const std::vector<std::string>& text_lines) {
+  if (text_lines.empty()) return {};
+  std::vector<std::string> axis = splitHeader(text_lines.back());
+  if (text_lines.size() < 2) return axis;
+  std::vector<std::string> group = splitHeader(text_lines[text_lines.size() - 2]);
+  // A group row leaves cells empty under its spans (or ends early, its trailing cells dropped); an
+  // axis row has no more groups than columns.
+  const bool has_blank = std::any_of(group.begin(), group.end(), [](const std::string& g) { return g.empty(); });
+  if (group.empty() || group.size() > axis.size() || (!has_blank && group.size() == axis.size())) return axis;
+  std::vector<std::string> names(axis.size());
+  std::string current;
+  for (std::size_t c = 0; c < axis.size(); ++c) {
+    if (c < group.size() && !group[c].empty()) current = group[c];
+    std::string g = current, unit;
+    const auto open = g.find_first_of("[(");
+    if (open != std::string::npos) {
+      unit = " " + g.substr(open);
+      g = std::string(trimView(g.substr(0, open)));
+    }
+    names[c] = axis[c].empty() ? current : g.empty() ? axis[c] + unit : g + " " + axis[c] + unit;
+  }
+  return names;
 }
 
 bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& overrides, double g_m_s2, ColumnMap& map,
@@ -155,14 +195,24 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
     std::replace(base.begin(), base.end(), '.', '_');
     ColumnSpec spec;
     std::string suffix;
-    for (const Stem& st : kStems) {
-      int axis = 0;
-      if (!matchStem(base, st, axis, suffix)) continue;
-      // A suffix must be a unit of that quantity ("rate_x_foo" is not a rate).
-      if (!suffix.empty() && !unitFactor(st.q, suffix, g_m_s2) && st.q != Quantity::Temperature) continue;
-      spec.quantity = st.q;
-      spec.axis = axis;
-      break;
+    // The whole name first, then without its leading words ("IMU Gyroscope X" -> "gyroscope_x"),
+    // unless a dropped word changes the meaning ("Free Acc X").
+    for (std::size_t from = 0; from < base.size() && spec.quantity == Quantity::Ignore;) {
+      const std::string rest = base.substr(from);
+      for (const Stem& st : kStems) {
+        int axis = 0;
+        if (!matchStem(rest, st, axis, suffix)) continue;
+        // A suffix must be a unit of that quantity ("rate_x_foo" is not a rate).
+        if (!suffix.empty() && !unitFactor(st.q, suffix, g_m_s2) && st.q != Quantity::Temperature &&
+            st.q != Quantity::Counter)
+          continue;
+        spec.quantity = st.q;
+        spec.axis = axis;
+        break;
+      }
+      const auto next = base.find('_', from);
+      if (next == std::string::npos || qualifierChangesMeaning(std::string_view(base).substr(from, next - from))) break;
+      from = next + 1;
     }
     const std::string column = "column " + std::to_string(c + 1) + " '" + names[c] + "'";
     if (spec.quantity == Quantity::Ignore) {
@@ -176,7 +226,7 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
                                 : spec.quantity == Quantity::Accel ? overrides.accel
                                                                    : std::string();
     if (!forced.empty()) unit = lower(forced);
-    if (!unit.empty() && spec.quantity != Quantity::Flags) {
+    if (!unit.empty() && spec.quantity != Quantity::Flags && spec.quantity != Quantity::Counter) {
       const auto f = unitFactor(spec.quantity, unit, g_m_s2);
       if (!f) {
         error = column + ": unknown unit '" + unit + "' for " + describe(spec.quantity);
@@ -193,6 +243,7 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
       case Quantity::Dtheta: slot = &dth[spec.axis]; break;
       case Quantity::Dvel: slot = &dv[spec.axis]; break;
       case Quantity::Temperature: slot = &map.temperature; break;
+      case Quantity::Counter: slot = &map.counter; break;
       default: slot = &map.flags; break;
     }
     if (*slot >= 0) {
@@ -204,8 +255,12 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
     map.columns.push_back(spec);
   }
   auto complete = [](const int* a) { return a[0] >= 0 && a[1] >= 0 && a[2] >= 0; };
-  if (map.time < 0) {
-    error = "no time column (names like time_s, 'time [s]', '#timestamp [ns]'); name the columns with --columns";
+  if (map.time < 0 && !overrides.time_optional) {
+    error = map.counter >= 0
+                ? "column " + std::to_string(map.counter + 1) + " '" + names[static_cast<std::size_t>(map.counter)] +
+                      "' is a sample counter, not a time; give the sample rate (--sample-rate HZ)"
+                : "no time column (names like time_s, 'time [s]', '#timestamp [ns]'); give the sample rate "
+                  "(--sample-rate HZ) or name the columns with --columns";
     return false;
   }
   if (complete(dth) && complete(dv)) {

@@ -14,7 +14,9 @@
 
 namespace sd {
 
-enum class Quantity { Ignore, Time, Gyro, Accel, Dtheta, Dvel, Temperature, Flags };
+// Counter: a packet or sample counter (PacketCounter, sample_index, seq): never a time, but with a
+// known sample rate it gives one that keeps gaps (time = (counter - first) / rate).
+enum class Quantity { Ignore, Time, Gyro, Accel, Dtheta, Dvel, Temperature, Flags, Counter };
 
 struct ColumnSpec {
   Quantity quantity = Quantity::Ignore;
@@ -25,6 +27,7 @@ struct ColumnSpec {
 
 struct UnitOverrides {
   std::string time, gyro, accel;  // empty = from the header
+  bool time_optional = false;     // a sample rate is known: a file without a time column is usable
 };
 
 struct ColumnMap {
@@ -32,12 +35,19 @@ struct ColumnMap {
   bool rates = true;                // gyro/accel (else dtheta/dvel)
   int time = -1;
   std::array<int, 3> angular{-1, -1, -1}, linear{-1, -1, -1};  // gyro or dtheta; accel or dvel
-  int temperature = -1, flags = -1;
+  int temperature = -1, flags = -1, counter = -1;
   std::vector<std::string> ignored;  // names of ignored columns
 };
 
-// Splits a header line: on commas when it has any, else tabs, else runs of blanks.
+// Splits a header line: on commas when it has any, else semicolons, else tabs, else runs of blanks.
+// Trailing empty names (a line ending in a delimiter) are dropped: data rows never count them.
 std::vector<std::string> splitHeader(std::string_view line);
+
+// The column names from the text lines before the first data row (comments excluded). Usually the
+// last line; two header rows (a group row with empty cells under each group's span, then an axis row,
+// as RepoIMU's "Time (s);IMU Acceleration;;;" over ";X;Y;Z") are combined into one name per column,
+// the group filled forward and its unit moved last: "IMU Acceleration X", "Gyroscope X (deg/s)".
+std::vector<std::string> headerNames(const std::vector<std::string>& text_lines);
 
 // Builds the map, or returns false with `error` naming the column and the problem.
 bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& units, double g_m_s2, ColumnMap& map,

@@ -22,6 +22,12 @@ CsvReader::CsvReader(const std::string& path, const CsvOptions& options)
   if (stoppedOnError()) return;
   setRatesFormat(map_.rates);
   enableSignCheck(options.negate_accel, options.g_m_s2);
+  setPlausibleRange(options.range);
+  if (options.sample_rate_hz > 0.0) {
+    if (map_.time < 0 && map_.counter >= 0) setTimeBase(TimeBase::Counter, options.sample_rate_hz);
+    else if (map_.time < 0) setTimeBase(TimeBase::Index, options.sample_rate_hz);
+    else if (stampsTooRough(path, options.sample_rate_hz)) setTimeBase(TimeBase::Index, options.sample_rate_hz, true);
+  }
   for (const auto& name : map_.ignored) warn({path, data_line_ > 1 ? data_line_ - 1 : 0, 0, "column '" + name + "' ignored"});
 }
 
@@ -30,7 +36,8 @@ CsvReader::CsvReader(const std::string& path, const CsvOptions& options)
 void CsvReader::readHeader(const std::string& path, const CsvOptions& options) {
   LineReader peek(path);
   std::string_view line;
-  std::string header, comment;
+  std::vector<std::string> text_lines;
+  std::string comment;
   std::uint64_t header_line = 0, comment_line = 0;
   std::size_t data_fields = 0;
   std::string_view f[kMaxColumns];
@@ -48,7 +55,8 @@ void CsvReader::readHeader(const std::string& path, const CsvOptions& options) {
       data_fields = n;
       break;
     }
-    header = std::string(t);
+    text_lines.emplace_back(t);
+    if (text_lines.size() > 2) text_lines.erase(text_lines.begin());
     header_line = peek.lineNumber();
     if (peek.lineNumber() > 1000) break;
   }
@@ -56,8 +64,8 @@ void CsvReader::readHeader(const std::string& path, const CsvOptions& options) {
   std::uint64_t at = header_line;
   if (!options.columns.empty()) {
     names = splitHeader(options.columns);
-  } else if (!header.empty()) {
-    names = splitHeader(header);
+  } else if (!text_lines.empty()) {
+    names = headerNames(text_lines);
   } else if (!comment.empty() && splitHeader(comment).size() == data_fields) {
     names = splitHeader(comment);
     at = comment_line;
@@ -80,10 +88,39 @@ void CsvReader::readHeader(const std::string& path, const CsvOptions& options) {
     stopped_on_error_ = true;
     return;
   }
-  if (!mapColumns(names, options.units, options.g_m_s2, map_, error)) {
+  UnitOverrides units = options.units;
+  units.time_optional = units.time_optional || options.sample_rate_hz > 0.0;
+  if (!mapColumns(names, units, options.g_m_s2, map_, error)) {
     problems_.add({path, options.columns.empty() ? at : 0, 0, (options.columns.empty() ? "" : "--columns: ") + error});
     stopped_on_error_ = true;
   }
+}
+
+bool CsvReader::stampsTooRough(const std::string& path, double rate_hz) {
+  LineReader peek(path);
+  std::string_view line;
+  std::string_view f[kMaxColumns];
+  const double nominal = 1.0 / rate_hz;
+  std::size_t steps = 0, rough = 0;
+  double prev = 0.0;
+  bool have_prev = false;
+  while (steps < 10000 && peek.next(line)) {
+    if (peek.lineNumber() < data_line_) continue;
+    const std::string_view t = text::trim(line);
+    if (t.empty() || t.front() == '#') continue;
+    const std::size_t n = text::splitFields(t, f, kMaxColumns);
+    double v = 0.0;
+    if (n != map_.columns.size() || text::parseDouble(f[map_.time], v) != text::NumberStatus::Ok) continue;
+    v *= map_.columns[static_cast<std::size_t>(map_.time)].to_si;
+    if (have_prev) {
+      ++steps;
+      const double step = v - prev;
+      if (!(step > 0.0) || std::abs(step - nominal) > 0.1 * nominal) ++rough;
+    }
+    prev = v;
+    have_prev = true;
+  }
+  return steps > 0 && static_cast<double>(rough) > 0.01 * static_cast<double>(steps);
 }
 
 TextSampleReader::Row CsvReader::parseLine(std::string_view line, ImuSample& s, std::string& reason) {
@@ -107,8 +144,10 @@ TextSampleReader::Row CsvReader::parseLine(std::string_view line, ImuSample& s, 
              "'";
     return false;
   };
-  double v[7];
-  if (!number(map_.time, v[0], false)) return Row::Bad;
+  double v[7] = {0, 0, 0, 0, 0, 0, 0};
+  // The stamp, or the counter that stands for it (text_sample_reader.hpp, TimeBase).
+  const int time_column = map_.time >= 0 ? map_.time : map_.counter;
+  if (time_column >= 0 && !number(time_column, v[0], false)) return Row::Bad;
   for (int i = 0; i < 3; ++i) {
     if (!number(map_.angular[static_cast<std::size_t>(i)], v[1 + i], false)) return Row::Bad;
   }

@@ -19,6 +19,11 @@ struct CsvOptions {
   bool negate_accel = false;
   std::string columns;  // replaces the header when not empty
   UnitOverrides units;
+  // The nominal sample rate (0: unknown). With it, a file without a time column takes its time from
+  // the row index, one with a sample counter from the counter, and one whose stamps are coarser or
+  // more irregular than 1/rate from the index (said once, with counts).
+  double sample_rate_hz = 0.0;
+  PlausibleRange range;
 };
 
 class CsvReader : public TextSampleReader {
@@ -31,6 +36,9 @@ class CsvReader : public TextSampleReader {
 
  private:
   void readHeader(const std::string& path, const CsvOptions& options);
+  // With a sample rate and a time column: true when the stamps of the first rows are too coarse or
+  // irregular for it (more than 1 % of the steps repeat a stamp or are off 1/rate by over 10 %).
+  bool stampsTooRough(const std::string& path, double rate_hz);
 
   ColumnMap map_;
   std::uint64_t data_line_ = 0;  // first data line (1-based)

@@ -10,6 +10,7 @@ GyroViewReader::GyroViewReader(const std::string& path, const GyroViewOptions& o
     : TextSampleReader(path, options.policy),
       accel_scale_((options.negate_accel ? -1.0 : 1.0) * options.g_m_s2) {
   setRatesFormat(true);
+  setPlausibleRange(options.range);
   enableSignCheck(options.negate_accel, options.g_m_s2);
 }
 

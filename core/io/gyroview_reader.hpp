@@ -17,6 +17,7 @@ struct GyroViewOptions {
   double g_m_s2 = units::kStandardGravity_m_s2;  // the seed used 9.8
   bool negate_accel = true;                       // Crossbow convention
   ErrorPolicy policy = ErrorPolicy::SkipAndCount;
+  PlausibleRange range;
 };
 
 inline constexpr int kGyroViewHeaderLines = 8;

@@ -4,6 +4,7 @@
 // reader skips and counts, or stops at the first problem.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,11 @@ struct InputProblem {
   std::string message() const;
 };
 
-// Collects problems, keeping the first `keep` in full and counting the rest.
+// The kind of a reason, for summaries: its words before the first number or quoted text, with a
+// leading "column K: " kept as "column" ("duplicate time", "gap of", "column: non-finite value").
+std::string problemKind(const std::string& reason);
+
+// Collects problems, keeping the first `keep` in full and counting the rest, in all and per kind.
 class ProblemLog {
  public:
   explicit ProblemLog(std::size_t keep = 1000) : keep_(keep) {}
@@ -29,11 +34,24 @@ class ProblemLog {
   const std::vector<InputProblem>& kept() const { return kept_; }
   std::uint64_t count() const { return count_; }
   bool empty() const { return count_ == 0; }
+  // Count per problemKind, over every problem added (not only the kept ones).
+  const std::map<std::string, std::uint64_t>& kinds() const { return kinds_; }
+  // Problems recorded under file `from` name `to` instead (a spooled stream: input_spool.hpp).
+  void renameFile(const std::string& from, const std::string& to) {
+    for (auto& p : kept_)
+      if (p.file == from) p.file = to;
+  }
 
  private:
   std::size_t keep_;
   std::vector<InputProblem> kept_;
   std::uint64_t count_ = 0;
+  std::map<std::string, std::uint64_t> kinds_;
 };
+
+// A bounded report of a log: the first `max_full` messages in full, then one line per kind that had
+// more, e.g. "... 193 more of 'duplicate time' (198 in all)". A real log (200 duplicate rows) must not
+// flood a terminal, and every kind still shows with its count.
+std::vector<std::string> summarise(const ProblemLog& log, std::size_t max_full = 10);
 
 }  // namespace sd

@@ -10,6 +10,7 @@
 #include "core/io/dmu_file_reader.hpp"
 #include "core/io/gyroview_reader.hpp"
 #include "core/io/increments_reader.hpp"
+#include "core/io/input_spool.hpp"
 #include "core/io/text_fields.hpp"
 
 namespace sd {
@@ -64,7 +65,8 @@ std::string detectFormat(const std::string& path, std::string& error) {
   // Text: find the first data row (all fields numeric) and what precedes it.
   std::size_t pos = 0, line_no = 0, fields = 0;
   bool text_line_before = false;
-  std::string header, comment;
+  std::vector<std::string> text_lines;
+  std::string comment;
   while (pos < head.size()) {
     std::size_t end = head.find('\n', pos);
     if (end == std::string::npos) end = head.size();
@@ -79,7 +81,8 @@ std::string detectFormat(const std::string& path, std::string& error) {
     fields = numericFields(line);
     if (fields > 0) break;
     text_line_before = true;
-    header = std::string(line);
+    text_lines.emplace_back(line);
+    if (text_lines.size() > 2) text_lines.erase(text_lines.begin());
   }
   if (fields == 0) {
     error = path + ": cannot tell the format: no numeric data row in the first " + std::to_string(head.size()) +
@@ -90,10 +93,15 @@ std::string detectFormat(const std::string& path, std::string& error) {
   if (line_no == kGyroViewHeaderLines + 1 && (fields == 9 || fields == 10)) return "gyroview";
   // A header naming the columns (a text line, or the comment line just before the data) makes it csv;
   // seven numeric columns under comments only are the increments layout.
+  // Time is optional here: a header naming the sensor columns is csv whether or not it has a time
+  // column (the reader then asks for the sample rate).
   ColumnMap map;
   std::string why;
-  const std::string& names = !header.empty() ? header : comment;
-  if (!names.empty() && mapColumns(splitHeader(names), UnitOverrides{}, units::kStandardGravity_m_s2, map, why)) {
+  UnitOverrides detect_units;
+  detect_units.time_optional = true;
+  const std::vector<std::string> names =
+      !text_lines.empty() ? headerNames(text_lines) : comment.empty() ? std::vector<std::string>{} : splitHeader(comment);
+  if (!names.empty() && mapColumns(names, detect_units, units::kStandardGravity_m_s2, map, why)) {
     if (map.columns.size() == fields) return "csv";
     why = "the header has " + std::to_string(map.columns.size()) + " columns, the data " + std::to_string(fields);
   }
@@ -105,23 +113,39 @@ std::string detectFormat(const std::string& path, std::string& error) {
   return {};
 }
 
-std::unique_ptr<SampleReader> openReader(const std::string& path, const ReaderOptions& options,
+std::unique_ptr<SampleReader> openReader(const std::string& input, const ReaderOptions& options,
                                          std::string& error) {
+  // A pipe or FIFO is copied whole first: detection and the header scan would otherwise eat its start.
+  InputSpool spool;
+  if (!spoolInput(input, spool, error)) return nullptr;
+  const std::string& path = spool.read_path;
+  auto named = [&](std::string message) {
+    if (!spool.spooled()) return message;
+    for (std::size_t at = message.find(path); at != std::string::npos; at = message.find(path, at + input.size()))
+      message.replace(at, path.size(), input);
+    return message;
+  };
   std::string format = options.format;
   // A recorded run is a folder (docs/run-format.md); its samples are read back losslessly.
   if (format == "run" || (format == "auto" && isRunFolder(path))) return openRunReader(path, error);
   if (format == "auto") {
     format = detectFormat(path, error);
-    if (format.empty()) return nullptr;
+    if (format.empty()) {
+      error = named(error);
+      return nullptr;
+    }
   }
   std::unique_ptr<SampleReader> reader;
   if (format == "increments") {
-    reader = std::make_unique<IncrementsReader>(path, options.policy);
+    auto r = std::make_unique<IncrementsReader>(path, options.policy);
+    r->setRange(options.range);
+    reader = std::move(r);
   } else if (format == "gyroview") {
     GyroViewOptions o;
     o.g_m_s2 = options.g_m_s2;
     o.negate_accel = accelNegated(options.accel_sign, true);
     o.policy = options.policy;
+    o.range = options.range;
     reader = std::make_unique<GyroViewReader>(path, o);
   } else if (format == "csv") {
     CsvOptions o;
@@ -129,7 +153,11 @@ std::unique_ptr<SampleReader> openReader(const std::string& path, const ReaderOp
     o.g_m_s2 = options.g_m_s2;
     o.negate_accel = accelNegated(options.accel_sign, false);
     o.columns = options.columns;
-    o.units = {options.time_unit, options.gyro_unit, options.accel_unit};
+    o.units.time = options.time_unit;
+    o.units.gyro = options.gyro_unit;
+    o.units.accel = options.accel_unit;
+    o.sample_rate_hz = options.sample_rate_hz;
+    o.range = options.range;
     reader = std::make_unique<CsvReader>(path, o);
   } else if (format == "dmu") {
     DmuDecoder::Options d;
@@ -144,6 +172,7 @@ std::unique_ptr<SampleReader> openReader(const std::string& path, const ReaderOp
     return nullptr;
   }
   // A file that cannot even start (missing, unusable header) fails here with its message.
+  if (spool.spooled()) reader->adoptSpool(spool.keep_alive, input);
   if (reader->stoppedOnError() && !reader->problems().empty()) {
     error = reader->problems().kept()[0].message();
     return nullptr;

@@ -8,6 +8,7 @@
 #include "core/io/dmu_protocol.hpp"
 #include "core/io/sample_reader.hpp"
 #include "core/io/sign_check.hpp"
+#include "core/io/text_sample_reader.hpp"
 #include "core/nav/units.hpp"
 
 namespace sd {
@@ -26,6 +27,11 @@ struct ReaderOptions {
   std::string columns;
   // csv: units overriding the header's ("s", "ms", "us", "ns"; "rad/s", "deg/s"; "m/s^2", "g").
   std::string time_unit, gyro_unit, accel_unit;
+  // csv: the nominal sample rate (0 = unknown): time from the row index when there is no time column,
+  // from a sample counter, or when the stamps are too coarse or irregular for it (csv_reader.hpp).
+  double sample_rate_hz = 0.0;
+  // Text formats: readings beyond these are bad rows (text_sample_reader.hpp, PlausibleRange).
+  PlausibleRange range;
 };
 
 // Names accepted by openReader, for --help texts.

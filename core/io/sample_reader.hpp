@@ -24,6 +24,14 @@ class SampleReader {
   // True when the read ended on a problem under ErrorPolicy::StopAtFirst (or could not start).
   bool stoppedOnError() const { return stopped_on_error_; }
   const std::string& sourceName() const { return source_name_; }
+  // The reader reads a spooled copy of a stream (input_spool.hpp): keep the copy alive as long as the
+  // reader, and name the stream, not the copy, in every message.
+  void adoptSpool(std::shared_ptr<void> keep_alive, const std::string& display_name) {
+    spool_ = std::move(keep_alive);
+    problems_.renameFile(source_name_, display_name);
+    warnings_.renameFile(source_name_, display_name);
+    source_name_ = display_name;
+  }
 
  protected:
   // Record a problem; returns false when the policy says stop.
@@ -45,6 +53,9 @@ class SampleReader {
   ErrorPolicy policy_ = ErrorPolicy::SkipAndCount;
   ProblemLog problems_, warnings_;
   bool stopped_on_error_ = false;
+
+ private:
+  std::shared_ptr<void> spool_;
 };
 
 }  // namespace sd

@@ -6,6 +6,8 @@ list(APPEND STRAPDOWN_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/nav_csv_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/export_track.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reader_factory.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/input_spool.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/import_preview.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sample_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sign_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dmu_protocol.cpp

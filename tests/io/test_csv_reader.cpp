@@ -114,8 +114,8 @@ TEST(CsvReader, HeaderProblemsFailTheOpenWithAClearMessage) {
   std::string error;
   auto no_time = test::writeFile("csv_notime.csv", "gx,gy,gz,ax,ay,az\n1,2,3,4,5,6\n");
   EXPECT_FALSE(open(no_time, {}, error));
-  EXPECT_EQ(error, no_time + ":1: no time column (names like time_s, 'time [s]', '#timestamp [ns]'); name the "
-                             "columns with --columns");
+  EXPECT_EQ(error, no_time + ":1: no time column (names like time_s, 'time [s]', '#timestamp [ns]'); give the "
+                             "sample rate (--sample-rate HZ) or name the columns with --columns");
   auto bad_unit = test::writeFile("csv_unit.csv", "time_s,gx [furlong/s],gy,gz,ax,ay,az\n1,2,3,4,5,6,7\n");
   EXPECT_FALSE(open(bad_unit, {}, error));
   EXPECT_EQ(error, bad_unit + ":1: column 2 'gx [furlong/s]': unknown unit 'furlong/s' for an angular rate "

@@ -42,8 +42,8 @@ TEST(FormatDetection, SaysWhyWhenUnsure) {
   path = test::writeFile("d_hdr.txt", "alpha,beta\n1,2\n");
   EXPECT_EQ(detectFormat(path, error), "");
   EXPECT_EQ(error, path + ": cannot tell the format: the first data row (line 2) has 2 numeric columns, header not "
-                          "recognised (no time column (names like time_s, 'time [s]', '#timestamp [ns]'); name the "
-                          "columns with --columns); use --format gyroview (8 header lines, 9-10 columns), "
+                          "recognised (need gyro x, y, z and accel x, y, z columns (or dtheta and dvel x, y, z); name "
+                          "the columns with --columns); use --format gyroview (8 header lines, 9-10 columns), "
                           "increments (7 columns), or csv with --columns");
   path = test::writeFile("d_bin.bin", std::string("\x00\x01\x02\xFF", 4));
   EXPECT_EQ(detectFormat(path, error), "");

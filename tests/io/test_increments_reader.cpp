@@ -48,16 +48,17 @@ TEST(IncrementsReader, ReportsEveryBadLineWithFileLineAndReason) {
                                     "0.08 0 0 0 0 0 -0.0");
   IncrementsReader r(path);
   const auto s = readAll(r);
-  ASSERT_EQ(s.size(), 3u);  // 0.01, 0.05, and the truncated-but-complete last line 0.08
+  ASSERT_EQ(s.size(), 2u);  // 0.01 and 0.05: the last line is cut inside its last number (-0.098 -> -0.0)
   EXPECT_NEAR(s[1].dt_s, 0.04, 1e-15);  // the gap is kept as a longer interval
   const auto& p = r.problems().kept();
-  ASSERT_EQ(p.size(), 6u);
+  ASSERT_EQ(p.size(), 7u);
   EXPECT_EQ(p[0].message(), path + ":3: expected 7 columns (time, 3 dtheta, 3 dvel), found 6");
   EXPECT_EQ(p[1].message(), path + ":4: column 3: not a number: 'x'");
   EXPECT_EQ(p[2].message(), path + ":5: column 4: non-finite value 'nan'");
-  EXPECT_EQ(p[3].message(), path + ":7: duplicate time 0.05 s after 0.050000 s");
-  EXPECT_EQ(p[4].message(), path + ":8: time goes backwards to 0.045 s after 0.050000 s");
+  EXPECT_EQ(p[3].message(), path + ":7: duplicate time 0.05 s after 0.05 s");
+  EXPECT_EQ(p[4].message(), path + ":8: time goes backwards to 0.045 s after 0.05 s");
   EXPECT_EQ(p[5].message(), path + ":9: column 5: non-finite value 'inf'");
+  EXPECT_EQ(p[6].message(), path + ":10: truncated last line: its last number has 3 characters where the row before had 5");
   EXPECT_FALSE(r.stoppedOnError());
 }
 

@@ -1,5 +1,5 @@
 # Qt Test suites for ui, driving the real widgets offscreen. One executable per file.
-foreach(name test_plot_reduce test_plot_pyramid test_sample_log test_track_view test_main_window test_source test_calibrate test_panels)
+foreach(name test_plot_reduce test_plot_pyramid test_sample_log test_track_view test_main_window test_source test_calibrate test_panels test_import)
   add_executable(${name} ${CMAKE_CURRENT_LIST_DIR}/${name}.cpp)
   target_link_libraries(${name} PRIVATE strapdown_ui Qt6::Test)
   strapdown_warnings(${name})
