@@ -249,6 +249,29 @@ void paintPlot(QPainter& p, const QRectF& rect, const PlotSpec& spec, double pt)
     }
   }
 
+  // Link gaps: grey bands on time plots, labelled once.
+  if (spec.gaps && !spec.time_s) {
+    p.setFont(note_font);
+    for (const auto& [a, b] : *spec.gaps) {
+      p.fillRect(QRectF(QPointF(X(a), area.top()), QPointF(std::max(X(b), X(a) + 1.0 * pt), area.bottom())),
+                 QColor(120, 120, 120, 60));
+      const QString text = QStringLiteral("gap %1 s").arg(b - a, 0, 'f', 1);
+      const double w = fm_note.horizontalAdvance(text) + 4.0 * pt;
+      drawLabel(p, placer.place(QRectF(X(a) + 2.0 * pt, area.bottom() - label_h - 2.0 * pt, w, label_h), -label_h, 3),
+                text);
+    }
+  }
+  // Row times for the gap breaks: x itself on time plots, spec.time_s on tracks.
+  auto gapBetween = [&](const std::vector<double>& x, std::size_t i0, std::size_t i1) {
+    if (!spec.gaps) return false;
+    const std::vector<double>& t = spec.time_s ? *spec.time_s : x;
+    if (i1 >= t.size()) return false;
+    for (const auto& [a, b] : *spec.gaps) {
+      if (t[i0] <= a && b <= t[i1]) return true;
+    }
+    return false;
+  };
+
   // The data: min/max per half-point column of x (time), or points at least half a point apart (tracks).
   const double column_w = 0.5 * pt;
   for (const PlotLine& l : spec.lines) {
@@ -276,6 +299,8 @@ void paintPlot(QPainter& p, const QRectF& rect, const PlotSpec& spec, double pt)
     p.setPen(pen);
     QPolygonF poly;
     double prev = std::nan("");
+    std::size_t prev_i = 0;
+    bool have_prev = false;
     auto flush = [&]() {
       if (poly.size() == 1) p.drawPoint(poly.front());
       else if (poly.size() > 1) p.drawPolyline(poly);
@@ -288,8 +313,11 @@ void paintPlot(QPainter& p, const QRectF& rect, const PlotSpec& spec, double pt)
         continue;
       }
       if (l.break_jump > 0.0 && std::isfinite(prev) && std::abs(y[i] - prev) > l.break_jump) flush();
+      if (have_prev && gapBetween(x, prev_i, i)) flush();
       poly << QPointF(X(x[i]), Y(y[i]));
       prev = y[i];
+      prev_i = i;
+      have_prev = true;
     }
     flush();
   }
@@ -354,6 +382,7 @@ void paintFigure(QPainter& p, const QRectF& rect, const ReportData& data, Figure
   const Series& s = data.series;
   PlotSpec spec;
   spec.annotations = &data.annotations;
+  spec.gaps = &data.series.gaps;
   spec.x_label = QStringLiteral("device time [s]");
   switch (f) {
     case Figure::Attitude: {

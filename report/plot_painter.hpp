@@ -35,6 +35,8 @@ struct PlotSpec {
   bool equal_aspect = false;  // same metres per unit on both axes (tracks)
   bool fixed_y = false;       // use y_min..y_max instead of the data's range
   double y_min = 0.0, y_max = 0.0;
+  // Link gaps in device time: shaded grey on time plots, and every line breaks across them.
+  const std::vector<std::pair<double, double>>* gaps = nullptr;
 };
 
 // Paints `spec` into `rect` (device coordinates); `pt` is device units per typographic point (PDF at

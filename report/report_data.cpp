@@ -22,7 +22,9 @@ void ReportCollector::add(const PipelineOutput& o) {
   const OutputAttitudeDeg a = outputAttitudeDeg(tracker_.update(o.nav.C_n_b));
   const Eigen::Vector3d ned = nedFromGeodetic(o.nav.position(), start_.position());
   Series& s = series_;
-  if (!s.time_s.empty()) distance_m_ += std::hypot(ned.x() - s.north_m.back(), ned.y() - s.east_m.back());
+  // Across a gap the path is unknown: no distance is counted for it.
+  if (!s.time_s.empty() && o.gap_before_s > 0.0) s.gaps.emplace_back(s.time_s.back(), o.nav.time_s);
+  else if (!s.time_s.empty()) distance_m_ += std::hypot(ned.x() - s.north_m.back(), ned.y() - s.east_m.back());
   s.time_s.push_back(o.nav.time_s);
   s.roll_deg.push_back(a.roll);
   s.pitch_deg.push_back(a.pitch);
@@ -55,6 +57,12 @@ void ReportCollector::finish(ReportData& data, bool aided) {
     row("duration", fixed(s.time_s.back() - s.time_s.front(), 3) + " s");
     row("samples", std::to_string(s.time_s.size()));
     row("distance travelled", fixed(distance_m_, 3) + " m (horizontal path length)");
+    if (!s.gaps.empty()) {
+      double total = 0.0;
+      for (const auto& [a, b] : s.gaps) total += b - a;
+      row("link gaps", std::to_string(s.gaps.size()) + ", " + fixed(total, 3) +
+                           " s in all (grey in the plots; not integrated, the uncertainty grown across them)");
+    }
     const double horiz = std::hypot(s.north_m[n], s.east_m[n]);
     row("final offset from start", "N " + fixed(s.north_m[n], 3) + " m, E " + fixed(s.east_m[n], 3) + " m, D " +
                                        fixed(s.down_m[n], 3) + " m (horizontal " + fixed(horiz, 3) + " m)");

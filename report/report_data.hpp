@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/calib/error_budget.hpp"
@@ -40,6 +41,8 @@ struct Series {
   std::vector<double> north_m, east_m, down_m;
   std::vector<double> sigma_n_m, sigma_e_m, sigma_d_m;  // NaN without aiding
   std::vector<double> lat_deg, lon_deg, height_m;
+  // Link gaps: [last row before, first row after] in device time. Plots break their lines there.
+  std::vector<std::pair<double, double>> gaps;
 };
 
 struct ReportData {

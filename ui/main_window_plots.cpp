@@ -82,6 +82,7 @@ void MainWindow::buildPlots() {
   det->addSeries({QStringLiteral("statistic"), nav, S::kStatistic, kBlue});
   det->addSeries({QStringLiteral("threshold"), nav, S::kThreshold, kRed, true});
   det->setStationary(&session_->stationary());
+  for (TimePlot* p : plots_) p->setGaps(&session_->gaps());
 
   auto* grid_host = new QWidget;
   auto* grid = new QGridLayout(grid_host);

@@ -21,6 +21,7 @@ void SessionModel::beginRun(quint64 job, const RunInfo& info) {
   nav_.reset(kNavChannels);
   raw_.reset(kRawChannels);
   stationary_.clear();
+  gaps_.clear();
   open_interval_ = false;
   euler_.reset();
   ++revision_;
@@ -55,6 +56,7 @@ void SessionModel::append(quint64 job, const SessionBatch& batch) {
     v[kThreshold] = f(o.detection.threshold);
     v[kStationary] = o.stationary ? 1.0f : 0.0f;
     const double t = o.nav.time_s;
+    if (o.gap_before_s > 0.0 && !nav_.empty()) gaps_.emplace_back(nav_.time().back(), t);
     nav_.append(t, v);
     if (o.stationary) {
       if (open_interval_) stationary_.back().second = t;

@@ -66,6 +66,8 @@ class SessionModel : public QObject {
   const History& nav() const { return nav_; }
   const History& raw() const { return raw_; }
   const Intervals& stationary() const { return stationary_; }
+  // Link gaps: [last output before, first output after] (PipelineOutput::gap_before_s), device time.
+  const Intervals& gaps() const { return gaps_; }
   // Time span of the data [s] (0, 0 when empty).
   double startTime() const;
   double endTime() const;
@@ -79,6 +81,7 @@ class SessionModel : public QObject {
   History nav_{kNavChannels};
   History raw_{kRawChannels};
   Intervals stationary_;
+  Intervals gaps_;
   bool open_interval_ = false;
   EulerTracker euler_;
   double yaw_offset_deg_ = 0.0;

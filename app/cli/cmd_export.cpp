@@ -87,6 +87,35 @@ std::string num(double v) {
   return buf;
 }
 
+// The gaps the pipeline met, as a "gaps" member added at the end of the JSON object in `path`:
+// [{"start_s", "end_s", "length_s"}] in device time.
+bool addGapsToJson(const std::string& path, const std::vector<std::pair<double, double>>& gaps, std::string& error) {
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return error = path + ": cannot reopen to add the gaps", false;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  const std::size_t close = text.find_last_of('}');
+  if (close == std::string::npos) return error = path + ": not a JSON object", false;
+  std::string member = ",\n  \"gaps\": [";
+  for (std::size_t i = 0; i < gaps.size(); ++i) {
+    member += std::string(i ? ", " : "") + "{\"start_s\": " + num(gaps[i].first) + ", \"end_s\": " + num(gaps[i].second) +
+              ", \"length_s\": " + num(gaps[i].second - gaps[i].first) + "}";
+  }
+  member += "]\n";
+  std::size_t end = close;
+  while (end > 0 && (text[end - 1] == '\n' || text[end - 1] == ' ')) --end;
+  text = text.substr(0, end) + member + text.substr(close);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.flush();
+  if (!out) return error = path + ": write failed", false;
+  return true;
+}
+
 bool copyFile(const std::string& from, const std::string& to, std::string& error) {
   std::ifstream in(from, std::ios::binary);
   std::ofstream out(to, std::ios::binary);
@@ -288,8 +317,13 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   std::unique_ptr<Pipeline> pipeline;
   std::uint64_t rows = 0;
   ExportExtras extras;
+  std::vector<std::pair<double, double>> gaps;  // device time [start, end] of each gap in range
   auto emitRow = [&](const Pending& p, const PipelineOutput& o) {
     if (p.sample.time_s < from_s || p.sample.time_s > to_s) return;
+    if (o.gap_before_s > 0.0) {
+      const double end_s = p.sample.time_s - (p.sample.dt_s - o.gap_before_s);
+      gaps.emplace_back(end_s - o.gap_before_s, end_s);
+    }
     if (csv_path) writer.write({&p.sample, p.host_time_s, &o, &events[p.index]});
     extras.add(o, pipeline->options().initial, want_report, want_track);
     ++rows;
@@ -326,6 +360,10 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     for (std::size_t i = 0; i < kept_samples.size(); ++i) emitRow(kept_samples[i], kept[i + 1]);
   }
   printReaderMessages(io.err, "strapdown export", *reader);
+  if (const auto json = args.value("json"); json && !gaps.empty() && !addGapsToJson(*json, gaps, error)) {
+    io.err << "strapdown export: " << error << '\n';
+    return kExitInput;
+  }
   if (csv_path && !writer.close()) {
     io.err << "strapdown export: " << writer.error() << '\n';
     return kExitInput;

@@ -131,7 +131,9 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   std::unique_ptr<Pipeline> pipeline;
   NavState start;
   std::vector<PipelineOutput> kept;  // the whole run, for the smoother
+  double gap_total_s = 0.0;
   auto emit = [&](const PipelineOutput& o) {
+    gap_total_s += o.gap_before_s;
     if (smooth) kept.push_back(o);
     else if (writer) writer->write(o.nav, aided ? aidedColumns(o) : std::vector<double>{});
   };
@@ -147,8 +149,10 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   }
   if (pipeline) {
     for (const PipelineOutput& out : pipeline->finish()) emit(out);
+    if (smooth && !pipeline->smooth(kept) && pipeline->gaps() > 0) {
+      io.err << "strapdown process: --smooth: not across link gaps; the forward solution is written\n";
+    }
     if (smooth) {
-      pipeline->smooth(kept);
       for (const auto& o : kept) {
         if (writer) writer->write(o.nav, aidedColumns(o));
       }
@@ -169,6 +173,12 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   }
   const PipelineOutput& last = smooth && !kept.empty() ? kept.back() : pipeline->current();
   printSummary(io.out, start, last.nav, count);
+  if (pipeline->gaps() > 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "gaps         %zu, %.3f s in all (not integrated; the uncertainty grown across them)\n",
+                  pipeline->gaps(), gap_total_s);
+    io.out << buf;
+  }
   if (aided) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "1-sigma      N %.3f m  E %.3f m  D %.3f m  yaw %.2f deg%s\n", last.sigma_pos_ned_m.x(),

@@ -34,7 +34,8 @@ struct ExportExtras {
 
   void add(const PipelineOutput& o, [[maybe_unused]] const NavState& start, [[maybe_unused]] bool report, bool track_wanted) {
     if (track_wanted) {
-      track.push_back({o.nav.time_s, units::radToDeg(o.nav.lat_rad), units::radToDeg(o.nav.lon_rad), o.nav.height_m});
+      track.push_back({o.nav.time_s, units::radToDeg(o.nav.lat_rad), units::radToDeg(o.nav.lon_rad), o.nav.height_m,
+                       o.gap_before_s > 0.0 && !track.empty()});
     }
 #ifdef STRAPDOWN_HAVE_REPORT
     if (report) {

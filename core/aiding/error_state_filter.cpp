@@ -181,6 +181,16 @@ bool ErrorStateFilter::close() {
   return true;
 }
 
+void ErrorStateFilter::restart(const ErrorCovariance& P, const NavState& nav, const EpochEarth& earth) {
+  P_ = P;
+  record_.P_post = P_;
+  r_begin_n_m_ = positionFromOrigin(nav, origin_, earth);
+  record_.r_n_m = r_begin_n_m_;
+  stop_time_s_ = 0.0;
+  corrected_ = false;
+  beginEpoch();
+}
+
 void ErrorStateFilter::predict(const EpochEarth& earth) {
   const double dt = acc_dt_s_;
   record_.dt_s = dt;

@@ -127,6 +127,9 @@ class ErrorStateFilter {
   // Completes a partial epoch by propagation only (end of input), so the records cover every output.
   bool close();
   bool corrected() const { return corrected_; }
+  // Starts over from `P` at `nav` (after a link gap, core/pipeline/gap_guard.hpp): call close() first;
+  // the next epoch begins here.
+  void restart(const ErrorCovariance& P, const NavState& nav, const EpochEarth& earth);
 
   const Eigen::Vector3d& gyroBias_rad_s() const { return gyro_bias_; }
   const Eigen::Vector3d& accelBias_m_s2() const { return accel_bias_; }

@@ -17,13 +17,13 @@ namespace sd {
 namespace {
 
 enum Col {
-  kHostTime, kTime, kDt, kLat, kLon, kHeight, kVelN, kVelE, kVelD, kRoll, kPitch, kYaw,
+  kHostTime, kTime, kDt, kGap, kLat, kLon, kHeight, kVelN, kVelE, kVelD, kRoll, kPitch, kYaw,
   kSigN, kSigE, kSigD, kSigYaw, kCorrNe, kStationary, kZupt, kStatistic, kThreshold,
   kGyroX, kGyroY, kGyroZ, kAccelX, kAccelY, kAccelZ, kTemperature, kEvent, kColumnCount
 };
 
 const std::vector<std::string> kNames = {
-    "host_time_s", "time_s", "dt_s", "lat_deg", "lon_deg", "height_m", "vel_n_m_s", "vel_e_m_s", "vel_d_m_s",
+    "host_time_s", "time_s", "dt_s", "gap_s", "lat_deg", "lon_deg", "height_m", "vel_n_m_s", "vel_e_m_s", "vel_d_m_s",
     "roll_deg", "pitch_deg", "yaw_deg", "sigma_n_m", "sigma_e_m", "sigma_d_m", "sigma_yaw_deg", "corr_ne", "stationary_flag",
     "zupt_flag", "detector_statistic", "detector_threshold", "gyro_x_rad_s", "gyro_y_rad_s", "gyro_z_rad_s",
     "accel_x_m_s2", "accel_y_m_s2", "accel_z_m_s2", "temperature_c", "event"};
@@ -152,7 +152,7 @@ std::string decodeEventLabel(const std::string& field) {
 std::vector<std::string> defaultExportColumns(bool has_host_time, bool aided) {
   // event right after the times: the generic CSV reader drops an empty last field.
   std::vector<std::string> cols;
-  for (int i : {kHostTime, kTime, kDt, kEvent}) {
+  for (int i : {kHostTime, kTime, kDt, kGap, kEvent}) {
     if (i != kHostTime || has_host_time) cols.push_back(kNames[static_cast<std::size_t>(i)]);
   }
   for (int i = kLat; i < kEvent; ++i) {
@@ -212,6 +212,7 @@ void ExportCsvWriter::write(const ExportRow& row) {
       case kHostTime: appendNumber(line_, row.host_time_s); break;
       case kTime: appendNumber(line_, s.time_s); break;
       case kDt: appendNumber(line_, s.dt_s); break;
+      case kGap: appendNumber(line_, o.gap_before_s); break;
       case kLat: appendNumber(line_, units::radToDeg(o.nav.lat_rad)); break;
       case kLon: appendNumber(line_, units::radToDeg(o.nav.lon_rad)); break;
       case kHeight: appendNumber(line_, o.nav.height_m); break;

@@ -48,7 +48,9 @@ std::vector<std::size_t> decimateTrack(const std::vector<TrackPoint>& points, do
   // count as 0.1 s (far below any sample interval, so no extra point is taken).
   const double due_s = min_interval_s - 1e-6;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (keep.empty() || points[i].time_s - points[keep.back()].time_s >= due_s) keep.push_back(i);
+    const bool gap_end = i + 1 < points.size() && points[i + 1].break_before;
+    if (keep.empty() || points[i].break_before || gap_end || points[i].time_s - points[keep.back()].time_s >= due_s)
+      keep.push_back(i);
   }
   if (!points.empty() && keep.back() != points.size() - 1) keep.push_back(points.size() - 1);
   return keep;
@@ -78,12 +80,21 @@ bool writeKml(const std::string& path, const std::vector<TrackPoint>& points,
   t += "<name>" + xmlEscape(options.name) + "</name>\n";
   t += "<Style id=\"track\"><LineStyle><color>ffb4771f</color><width>3</width></LineStyle></Style>\n";
   t += "<Placemark>\n<name>" + xmlEscape(options.name) + "</name>\n<styleUrl>#track</styleUrl>\n";
-  t += "<LineString>\n<tessellate>1</tessellate>\n<coordinates>\n";
+  const bool breaks = std::any_of(points.begin(), points.end(), [](const TrackPoint& p) { return p.break_before; });
+  const char* line_open = "<LineString>\n<tessellate>1</tessellate>\n<coordinates>\n";
+  const char* line_close = "</coordinates>\n</LineString>\n";
+  if (breaks) t += "<MultiGeometry>\n";
+  t += line_open;
   // KML order is longitude,latitude,height.
+  bool first = true;
   for (const std::size_t i : decimateTrack(points, options.min_interval_s)) {
+    if (points[i].break_before && !first) t += std::string(line_close) + line_open;
+    first = false;
     t += format("%.9f,%.9f,%.3f\n", points[i].lon_deg, points[i].lat_deg, points[i].height_m);
   }
-  t += "</coordinates>\n</LineString>\n</Placemark>\n";
+  t += line_close;
+  if (breaks) t += "</MultiGeometry>\n";
+  t += "</Placemark>\n";
   for (const ExportAnnotation& a : annotations) {
     const TrackPoint& p = points[nearest(points, a.start_s)];
     t += "<Placemark>\n<name>" + xmlEscape(a.label) + "</name>\n<description>" + xmlEscape(when(a)) +
@@ -107,7 +118,10 @@ bool writeGpx(const std::string& path, const std::vector<TrackPoint>& points,
          xmlEscape(a.label) + "</name><desc>" + xmlEscape(when(a)) + "</desc></wpt>\n";
   }
   t += "<trk><name>" + xmlEscape(options.name) + "</name><trkseg>\n";
+  bool first = true;
   for (const std::size_t i : decimateTrack(points, options.min_interval_s)) {
+    if (points[i].break_before && !first) t += "</trkseg><trkseg>\n";
+    first = false;
     t += format("<trkpt lat=\"%.9f\" lon=\"%.9f\"><ele>%.3f</ele></trkpt>\n", points[i].lat_deg, points[i].lon_deg,
                 points[i].height_m);
   }

@@ -15,6 +15,7 @@ namespace sd {
 struct TrackPoint {
   double time_s = 0.0;  // device time, ascending
   double lat_deg = 0.0, lon_deg = 0.0, height_m = 0.0;
+  bool break_before = false;  // a link gap lies between the previous point and this one
 };
 
 struct TrackOptions {
@@ -23,7 +24,9 @@ struct TrackOptions {
 };
 
 // Indices of `points` kept: the first, every one at least `min_interval_s` (less 1 us for rounding)
-// after the last kept, and the last.
+// after the last kept, the last, and both ends of every gap (the points either side of a break).
+// A track with breaks is written as one line per stretch: a KML MultiGeometry of LineStrings, one GPX
+// <trkseg> each (what GPS tools show as a lost fix).
 std::vector<std::size_t> decimateTrack(const std::vector<TrackPoint>& points, double min_interval_s);
 
 // Text for XML character data and attribute values: & < > " ' as entities; control characters that

@@ -37,7 +37,8 @@ Pipeline::Pipeline(const PipelineOptions& options)
       strapdown_(options_.strapdown, options_.initial),
       filter_(options_.aiding_options, provisionalNoise(options_), options_.initial_sigma, options_.initial.position(),
               holdHeight(options_)),
-      residual_(options_.residual) {
+      residual_(options_.residual),
+      gap_guard_(options_.gaps) {
   start_time_s_ = options_.initial.time_s;
   const bool need_rest = options_.detector_from_rest || (options_.aiding != AidingMode::None && !options_.noise);
   if (!need_rest) {
@@ -156,6 +157,7 @@ void Pipeline::process(const Pending& p, bool zupt) {
   out_.nav = strapdown_.state();
   out_.detection = p.detection;
   out_.stationary = p.stationary;
+  out_.gap_before_s = p.gap_before_s;
   out_.zupt = zupt && options_.aiding != AidingMode::None;
   out_.gyro_bias_rad_s = options_.gyro_bias_rad_s + filter_.gyroBias_rad_s();
   out_.accel_bias_m_s2 = options_.accel_bias_m_s2 + filter_.accelBias_m_s2();
@@ -178,15 +180,22 @@ void Pipeline::drain(bool all) {
 const std::vector<PipelineOutput>& Pipeline::push(const ImuSample& raw) {
   ready_.clear();
   if (!(raw.dt_s > 0.0)) return ready_;
-  const Pending p = detect(raw);
+  admit(raw);  // gaps first: pipeline_gaps.cpp
+  return ready_;
+}
+
+void Pipeline::pushOne(const ImuSample& raw, double gap_before_s, bool still) {
+  Pending p = detect(raw);
+  p.gap_before_s = gap_before_s;
+  if (still) p.stationary = true;  // a still window after a gap: ZUPT at once
   lookahead_.push_back(p);
   if (!p.stationary) ++moving_in_lookahead_;
   drain(false);
-  return ready_;
 }
 
 const std::vector<PipelineOutput>& Pipeline::finish() {
   ready_.clear();
+  releaseHeld();
   drain(true);
   // The last partial covariance epoch, so the smoother's records cover every output.
   if (options_.aiding != AidingMode::None && filter_.close() && smoother_) smoother_->add(filter_.lastRecord());
@@ -194,7 +203,8 @@ const std::vector<PipelineOutput>& Pipeline::finish() {
 }
 
 bool Pipeline::smooth(std::vector<PipelineOutput>& outputs) const {
-  if (!smoother_ || smoother_->outputs() != outputs.size()) return false;
+  // Not across a gap: the covariance was reset there, which the backward pass cannot follow.
+  if (!smoother_ || smoother_->outputs() != outputs.size() || gap_count_ > 0) return false;
   const std::vector<SmoothedEpoch> sm = smoother_->smooth();
   // Radii for the position correction: metre-scale carts, the start's radii are exact enough.
   EpochEarth earth;

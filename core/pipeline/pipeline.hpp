@@ -28,6 +28,7 @@
 #include "core/nav/imu_sample.hpp"
 #include "core/nav/nav_state.hpp"
 #include "core/nav/strapdown.hpp"
+#include "core/pipeline/gap_guard.hpp"
 
 namespace sd {
 
@@ -67,6 +68,9 @@ struct PipelineOptions {
   InitialUncertainty initial_sigma;
   bool record_for_smoothing = false;  // keep what the RTS smoother needs (~5 kB per covariance epoch)
   double zupt_lookahead_s = 0.5;      // with aiding only
+  // Link gaps (lost packets, link loss, time jumps): never integrated as one step; the motion profile's
+  // worst case bounds the uncertainty across them (core/pipeline/gap_guard.hpp, docs/live.md).
+  GapOptions gaps;
 };
 
 struct PipelineOutput {
@@ -82,6 +86,9 @@ struct PipelineOutput {
   double sigma_yaw_rad = std::nan("");
   Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();  // total bias removed (calibration + filter)
   Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();
+  // Time no sample covered just before this output's sample (a link gap); 0 when none. Plots break
+  // their lines here, exports mark it.
+  double gap_before_s = 0.0;
 };
 
 class Pipeline {
@@ -104,12 +111,15 @@ class Pipeline {
   // pipeline in order, the initial one first (current() right after construction). Corrects them in
   // place (position, velocity, attitude, sigmas). Returns false when nothing was recorded.
   bool smooth(std::vector<PipelineOutput>& outputs) const;
+  // Gaps met so far (each left its mark on one output's gap_before_s).
+  std::size_t gaps() const { return gap_count_; }
 
  private:
   struct Pending {
     ImuSample raw;
     DetectorOutput detection;
     bool stationary = false;
+    double gap_before_s = 0.0;
   };
   // The applied calibration, and with `with_filter` the filter's running sensor estimates.
   ImuSample calibrated(const ImuSample& raw, bool with_filter) const;
@@ -118,6 +128,11 @@ class Pipeline {
   void drain(bool all);
   void finishRest();
   void fillSigmas();
+  // Gaps (pipeline_gaps.cpp): admit() routes every sample; pushOne() is detection and the look-ahead.
+  void admit(const ImuSample& raw);
+  void pushOne(const ImuSample& raw, double gap_before_s, bool still);
+  void crossGap(const GapCheck& gap);
+  void releaseHeld();
 
   PipelineOptions options_;
   Strapdown strapdown_;
@@ -141,6 +156,10 @@ class Pipeline {
   std::size_t moving_in_lookahead_ = 0;
   std::vector<PipelineOutput> ready_;
   PipelineOutput out_;
+  GapGuard gap_guard_;
+  std::vector<ImuSample> held_;  // after a long gap, until still or moving is known
+  double held_gap_s_ = 0.0;
+  std::size_t gap_count_ = 0;
 };
 
 }  // namespace sd

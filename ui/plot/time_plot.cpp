@@ -165,12 +165,14 @@ TimePlot::TimePlot(TimeAxis* axis, const QString& y_title, const QString& unit, 
   traces_->setZValue(50);  // above the grid, below the overlays
   shade_ = new RectLayer(c);
   ranges_ = new RectLayer(c);
+  gap_layer_ = new RectLayer(c);
   marks_ = new QGraphicsPathItem(c);
   cursor_line_ = new QGraphicsLineItem(c);
   cursor_line_->hide();
   readout_ = new ReadoutItem(c);
   readout_->setPos(kLeft - 4, 0);
   for (QGraphicsItem* i : {static_cast<QGraphicsItem*>(shade_), static_cast<QGraphicsItem*>(ranges_),
+                           static_cast<QGraphicsItem*>(gap_layer_),
                            static_cast<QGraphicsItem*>(marks_), static_cast<QGraphicsItem*>(cursor_line_),
                            static_cast<QGraphicsItem*>(readout_)})
     i->setZValue(100);
@@ -198,6 +200,7 @@ void TimePlot::setDark(bool dark) {
   readout_->setStyle(theme_axis_->labelsFont(), fg);
   shade_->setColor(dark ? QColor(90, 200, 120, 55) : QColor(40, 160, 80, 45));
   ranges_->setColor(dark ? QColor(240, 180, 60, 45) : QColor(230, 150, 20, 40));
+  gap_layer_->setColor(dark ? QColor(200, 200, 200, 50) : QColor(90, 90, 90, 55));
   marks_->setPen(QPen(dark ? QColor(255, 190, 70) : QColor(200, 110, 0), 1.0));
   cursor_line_->setPen(QPen(dark ? QColor(200, 200, 200) : QColor(90, 90, 90), 1.0, Qt::DashLine));
   applyPens();
@@ -327,6 +330,14 @@ void TimePlot::placeOverlays() {
     if (open1 > open0) shade.push_back(rectFor(open0, open1));
   }
   shade_->setSpans(std::move(shade));
+  gap_layer_->setArea(a);
+  std::vector<std::pair<double, double>> gap_spans;
+  if (gaps_) {
+    for (const auto& [s0, s1] : *gaps_) {
+      if (s1 >= t0 && s0 <= t1) gap_spans.push_back(rectFor(s0, s1));
+    }
+  }
+  gap_layer_->setSpans(std::move(gap_spans));
   QPainterPath marks;
   std::vector<std::pair<double, double>> ranges;
   if (annotations_) {

@@ -58,6 +58,8 @@ class TimePlot : public QChartView {
 
   void addSeries(const SeriesSpec& spec);
   void setStationary(const Intervals* intervals) { stationary_ = intervals; }
+  // Link gaps, shaded grey (the trace across one is a straight line over the band: nothing was measured).
+  void setGaps(const Intervals* intervals) { gaps_ = intervals; }
   void setAnnotations(const AnnotationModel* model) { annotations_ = model; }
   // Extra text after the readout values at a time (e.g. 1-sigma figures).
   void setExtraReadout(std::function<QString(double)> f) { extra_readout_ = std::move(f); }
@@ -122,6 +124,8 @@ class TimePlot : public QChartView {
   double y_lo_ = 0.0, y_hi_ = 1.0, y_step_ = 0.25;  // the value range shown and its tick step
   bool have_y_ = false;
   const Intervals* stationary_ = nullptr;
+  const Intervals* gaps_ = nullptr;
+  RectLayer* gap_layer_;
   const AnnotationModel* annotations_ = nullptr;
   std::function<QString(double)> extra_readout_;
   RectLayer* shade_;
