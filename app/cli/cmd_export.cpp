@@ -98,12 +98,31 @@ bool saveText(const std::string& to, const std::string& text, std::string& error
   return error = out.error(), false;
 }
 
-bool copyFile(const std::string& from, const std::string& to, std::string& error) {
+// The gaps the pipeline met, as a "gaps" member added at the end of the JSON object `text`:
+// [{"start_s", "end_s", "length_s"}] in device time.
+bool addGaps(std::string& text, const std::vector<std::pair<double, double>>& gaps) {
+  if (gaps.empty()) return true;
+  const std::size_t close = text.find_last_of('}');
+  if (close == std::string::npos) return false;
+  std::string member = ",\n  \"gaps\": [";
+  for (std::size_t i = 0; i < gaps.size(); ++i) {
+    member += std::string(i ? ", " : "") + "{\"start_s\": " + num(gaps[i].first) + ", \"end_s\": " + num(gaps[i].second) +
+              ", \"length_s\": " + num(gaps[i].second - gaps[i].first) + "}";
+  }
+  member += "]\n";
+  std::size_t end = close;
+  while (end > 0 && (text[end - 1] == '\n' || text[end - 1] == ' ')) --end;
+  text = text.substr(0, end) + member + text.substr(close);
+  return true;
+}
+
+bool readText(const std::string& from, std::string& text, std::string& error) {
   std::ifstream in(from, std::ios::binary);
   if (!in) return error = from + ": cannot open", false;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return saveText(to, text.str(), error);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  text = ss.str();
+  return true;
 }
 
 int runExport(const std::vector<std::string>& argv, Io io) {
@@ -281,8 +300,13 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   std::unique_ptr<Pipeline> pipeline;
   std::uint64_t rows = 0;
   ExportExtras extras;
+  std::vector<std::pair<double, double>> gaps;  // device time [start, end] of each gap in range
   auto emitRow = [&](const Pending& p, const PipelineOutput& o) {
     if (p.sample.time_s < from_s || p.sample.time_s > to_s) return;
+    if (o.gap_before_s > 0.0) {
+      const double end_s = p.sample.time_s - (p.sample.dt_s - o.gap_before_s);
+      gaps.emplace_back(end_s - o.gap_before_s, end_s);
+    }
     if (csv_path) writer.write({&p.sample, p.host_time_s, &o, &events[p.index]});
     extras.add(o, pipeline->options().initial, want_report, want_track);
     ++rows;
@@ -334,8 +358,9 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   // The metadata after the CSV: a failed CSV leaves neither.
   if (const auto json = args.value("json")) {
     bool ok = true;
+    std::string text;
     if (is_run) {
-      ok = copyFile(meta_path, *json, error);
+      ok = readText(meta_path, text, error);
     } else {
       std::ostringstream out;
       out << "{\n  \"format\": \"strapdown-export\",\n  \"software_version\": \"" << STRAPDOWN_VERSION
@@ -344,8 +369,10 @@ int runExport(const std::vector<std::string>& argv, Io io) {
           << num(lla[2]) << ", \"vel_n_m_s\": [" << num(vel[0]) << ", " << num(vel[1]) << ", " << num(vel[2])
           << "], \"roll_deg\": " << num(rpy[0]) << ", \"pitch_deg\": " << num(rpy[1]) << ", \"yaw_deg\": " << num(rpy[2])
           << "},\n  \"annotations\": []\n}\n";
-      ok = saveText(*json, out.str(), error);
+      text = out.str();
     }
+    if (ok && !addGaps(text, gaps)) ok = (error = meta_path + ": not a JSON object", false);
+    ok = ok && saveText(*json, text, error);
     if (!ok) {
       io.err << "strapdown export: " << error << '\n';
       return kExitInput;
