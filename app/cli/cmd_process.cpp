@@ -9,6 +9,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/initial_state_options.hpp"
 #include "app/cli/input_options.hpp"
+#include "app/cli/output_check.hpp"
 #include "core/io/nav_csv_writer.hpp"
 #include "core/io/reader_factory.hpp"
 #include "core/nav/units.hpp"
@@ -50,7 +51,8 @@ examples:
       --init-rpy 0,0,345 --output solution.csv
   strapdown process cart.txt --init-lla 40.75,-89.67,250 --aiding zupt+nhc --smooth --output cart.csv
 
-exit codes: 0 done, 1 unreadable input (or --on-error stop hit) or unwritable output, 2 usage error
+exit codes: 0 done, 1 unreadable input (or --on-error stop hit), unwritable output or an output that
+is an input (nothing is written then), 2 usage error
 (missing or bad option, unknown format).
 )";
 
@@ -106,6 +108,8 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   const bool aided = options.aiding != AidingMode::None;
 
   const ReaderOptions ro = readerOptionsFrom(args);
+  if (const int rc = refuseUnsafeOutputs("process", {input}, fileOutputs(args, {"output"}), io); rc >= 0) return rc;
+  const auto axes = axesFrom(args);
   std::string error;
   auto reader = openReader(input, ro, error);
   if (!reader) {
@@ -131,11 +135,14 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   std::unique_ptr<Pipeline> pipeline;
   NavState start;
   std::vector<PipelineOutput> kept;  // the whole run, for the smoother
+  double gap_total_s = 0.0;
   auto emit = [&](const PipelineOutput& o) {
+    gap_total_s += o.gap_before_s;
     if (smooth) kept.push_back(o);
     else if (writer) writer->write(o.nav, aided ? aidedColumns(o) : std::vector<double>{});
   };
   while (reader->next(sample)) {
+    applyAxesOption(axes, sample);
     if (!pipeline) {
       options.initial.time_s = sample.time_s - sample.dt_s;
       pipeline = std::make_unique<Pipeline>(options);
@@ -147,21 +154,24 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   }
   if (pipeline) {
     for (const PipelineOutput& out : pipeline->finish()) emit(out);
+    if (smooth && !pipeline->smooth(kept) && pipeline->gaps() > 0) {
+      io.err << "strapdown process: --smooth: not across link gaps; the forward solution is written\n";
+    }
     if (smooth) {
-      pipeline->smooth(kept);
       for (const auto& o : kept) {
         if (writer) writer->write(o.nav, aidedColumns(o));
       }
     }
   }
   printReaderMessages(io.err, "strapdown process", *reader);
-  if (writer && !writer->close()) {
-    io.err << "strapdown process: " << writer->error() << '\n';
-    return kExitInput;
-  }
+  // A failure leaves no solution file: the writer is dropped uncommitted (core/io/output_file.hpp).
   if (reader->stoppedOnError()) return kExitInput;
   if (!pipeline) {
     io.err << "strapdown process: " << input << ": no samples to process\n";
+    return kExitInput;
+  }
+  if (writer && !writer->close()) {
+    io.err << "strapdown process: " << writer->error() << '\n';
     return kExitInput;
   }
   if (reader->problems().count() > 0) {
@@ -169,6 +179,12 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   }
   const PipelineOutput& last = smooth && !kept.empty() ? kept.back() : pipeline->current();
   printSummary(io.out, start, last.nav, count);
+  if (pipeline->gaps() > 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "gaps         %zu, %.3f s in all (not integrated; the uncertainty grown across them)\n",
+                  pipeline->gaps(), gap_total_s);
+    io.out << buf;
+  }
   if (aided) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "1-sigma      N %.3f m  E %.3f m  D %.3f m  yaw %.2f deg%s\n", last.sigma_pos_ned_m.x(),

@@ -15,6 +15,8 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/commands.hpp"
+#include "core/io/run_format.hpp"
+#include "core/io/run_reader.hpp"
 #include "core/live/live_controller.hpp"
 #include "core/live/text_source.hpp"
 #include "core/nav/units.hpp"
@@ -50,6 +52,7 @@ text and vectornav options (the file readers' mapping):
   --sample-rate HZ     times rows without a time column (and every VectorNav sentence) as row / HZ
   --g M_S2             the g of accelerations given in g (default 9.80665)
   --accel-sign SIGN    specific-force (default) or negated (the device reports -f)
+  --axes SPEC          sensor -> body axes, as for files (e.g. x,-y,-z for a z-up sensor)
   --init-lla LAT,LON,H start position for the live solution and the run metadata (default 0,0,0)
   --init-rpy R,P,Y     start attitude in degrees (default 0,0,0)
   --quiet              no progress lines
@@ -93,9 +96,23 @@ live::TextSettings textSettingsFrom(const Args& args, const std::string& protoco
       throw UsageError("--accel-sign: expected specific-force or negated, got '" + *sign + "'");
     }
   }
+  t.axes = args.value("axes").value_or("");
   const TextStreamDecoder check(live::textDecoderOptions(t));
   if (!check.ok()) throw UsageError(check.error());
   return t;
+}
+
+// After a failed start (no port, no answer) the folder holds only an empty run; removing it lets the
+// retry use the same name. Only the run's own files are removed, and the folder (unless it was there
+// before, empty) only when that empties it.
+bool removeEmptyRun(const std::string& dir, bool keep_folder) {
+  ImuSample s;
+  if (RunReader(dir).next(s)) return false;  // a sample was written: keep the run
+  std::error_code ec;
+  for (const char* name : {run_files::kSamples, run_files::kRaw, run_files::kRawChunks, run_files::kEvents,
+                           run_files::kMetadata})
+    std::filesystem::remove(std::filesystem::path(dir) / name, ec);
+  return std::filesystem::is_empty(dir, ec) && (keep_folder || std::filesystem::remove(dir, ec));
 }
 
 std::atomic<int> g_stop_signal{0};
@@ -105,7 +122,7 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
                   {"port", "udp", "protocol", "output", "baud", "duration", "rate-range", "accel-range",
                    "nominal-rate", "init-lla", "init-rpy", "columns", "time-unit", "gyro-unit", "accel-unit",
-                   "sample-rate", "g", "accel-sign"},
+                   "sample-rate", "g", "accel-sign", "axes"},
                   {"help", "keep-accel-sign", "polled", "quiet"});
   if (args.flag("help")) {
     io.out << kHelp;
@@ -124,7 +141,7 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
     request.text = textSettingsFrom(args, protocol);
   } else {
     if (args.has("udp")) throw UsageError("--udp: the Crossbow DMU speaks over a serial port only (--port)");
-    for (const char* o : {"columns", "time-unit", "gyro-unit", "accel-unit", "sample-rate"}) {
+    for (const char* o : {"columns", "time-unit", "gyro-unit", "accel-unit", "sample-rate", "axes"}) {
       if (args.has(o)) throw UsageError(std::string("--") + o + ": for --protocol text or vectornav only");
     }
     request.kind = live::SessionRequest::Kind::Serial;
@@ -150,7 +167,8 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
     request.pipeline.initial.setAttitude({units::degToRad(r[0]), units::degToRad(r[1]), units::degToRad(r[2])});
   }
   std::error_code ec;
-  if (std::filesystem::exists(request.record_dir, ec) && !std::filesystem::is_empty(request.record_dir, ec)) {
+  const bool folder_existed = std::filesystem::exists(request.record_dir, ec);
+  if (folder_existed && !std::filesystem::is_empty(request.record_dir, ec)) {
     io.err << "strapdown record: " << request.record_dir << ": already exists (a run is never overwritten)\n";
     return kExitInput;
   }
@@ -217,7 +235,11 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
 
-  const RunInfo info = inspectRun(request.record_dir);
+  RunInfo info = inspectRun(request.record_dir);
+  if (!error.isEmpty() && !got_samples && removeEmptyRun(request.record_dir, folder_existed)) {
+    io.err << "strapdown record: " << request.record_dir << ": nothing was recorded; the empty run was removed\n";
+    info = RunInfo{};
+  }
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "run          %s (%s)\nsamples      %llu\nlost         %llu packets, %llu checksum failures, "

@@ -1,20 +1,24 @@
 #pragma once
-// Options shared by the commands that read IMU files (process, convert, emulate): format, error
-// policy, g, accelerometer sign, DMU ranges, delimited-text columns and units -> ReaderOptions.
+// Options shared by the commands that read IMU files (process, convert, emulate, export): format, error
+// policy, g, accelerometer sign, DMU ranges, delimited-text columns and units -> ReaderOptions; and the
+// sensor -> body axes map (--axes, applied to every sample by applyAxes, also in detect/align/allan/calibrate).
 // Header-only so every cmd_<name>.cpp can use it without a CMake change.
 
+#include <optional>
 #include <ostream>
 #include <set>
 #include <string>
 
 #include "app/cli/args.hpp"
 #include "core/io/reader_factory.hpp"
+#include "core/nav/axes_map.hpp"
 
 namespace sd::cli {
 
 inline const std::set<std::string> kInputOptions = {"format",     "on-error",  "g",         "accel-sign",
                                                     "rate-range", "accel-range", "rate-hz", "columns",
-                                                    "time-unit",  "gyro-unit", "accel-unit"};
+                                                    "time-unit",  "gyro-unit", "accel-unit", "axes",
+                                                    "sample-rate", "max-rate", "max-accel"};
 
 inline constexpr const char* kInputOptionsHelp =
     R"(input options:
@@ -31,6 +35,15 @@ inline constexpr const char* kInputOptionsHelp =
   --time-unit U        csv: s, ms, us or ns for the time column
   --gyro-unit U        csv: rad/s, deg/s or deg/h for the rate columns
   --accel-unit U       csv: m/s^2, g or mg for the acceleration columns
+  --axes SPEC          sensor -> body (forward-right-down) axes: for body x,y,z the sensor axis with
+                       sign, e.g. x,-y,-z for a z-up sensor (body y = -sensor y, body z = -sensor z);
+                       rotations only (a reflection is refused); applied to rates and accelerations
+  --sample-rate HZ     csv: the nominal sample rate. Time then comes from the row index when the file
+                       has no time column, from a sample counter column (PacketCounter, index, seq;
+                       never taken as a time), or when the stamps are coarser or more irregular than
+                       1/HZ (said once, with counts)
+  --max-rate DEG_S     text formats: rows with a larger angular rate are bad rows (default 1e5)
+  --max-accel M_S2     text formats: rows with a larger acceleration are bad rows (default 1e4)
 )";
 
 inline std::set<std::string> withInputOptions(std::set<std::string> own) {
@@ -64,17 +77,31 @@ inline ReaderOptions readerOptionsFrom(const Args& args) {
   ro.time_unit = args.value("time-unit").value_or("");
   ro.gyro_unit = args.value("gyro-unit").value_or("");
   ro.accel_unit = args.value("accel-unit").value_or("");
+  if (args.has("sample-rate")) ro.sample_rate_hz = positive("sample-rate", 0.0);
+  ro.range.max_rate_rad_s = units::degToRad(positive("max-rate", units::radToDeg(ro.range.max_rate_rad_s)));
+  ro.range.max_accel_m_s2 = positive("max-accel", ro.range.max_accel_m_s2);
   return ro;
 }
 
-// Prints the reader's rejected lines/packets and its warnings, each "cmd: file:line: reason".
+// --axes SPEC as C_body_sensor; nullopt without the option. A bad SPEC is a usage error naming it.
+inline std::optional<Eigen::Matrix3d> axesFrom(const Args& args) {
+  const auto spec = args.value("axes");
+  if (!spec) return std::nullopt;
+  std::string error;
+  auto c = parseAxesSpec(*spec, error);
+  if (!c) throw UsageError(error);
+  return c;
+}
+
+inline void applyAxesOption(const std::optional<Eigen::Matrix3d>& C_body_sensor, ImuSample& s) {
+  if (C_body_sensor) applyAxes(s, *C_body_sensor);
+}
+
+// Prints the reader's rejected lines/packets and its warnings, each "cmd: file:line: reason": at most
+// 10 of each in full, then one line per kind with its count (core/io/input_problem.hpp).
 inline void printReaderMessages(std::ostream& err, const std::string& cmd, const SampleReader& r) {
-  auto print = [&](const ProblemLog& log, const char* kind) {
-    for (const auto& p : log.kept()) err << cmd << ": " << kind << p.message() << '\n';
-    if (log.count() > log.kept().size()) err << cmd << ": ... " << log.count() << " in all\n";
-  };
-  print(r.problems(), "");
-  print(r.warnings(), "warning: ");
+  for (const auto& line : summarise(r.problems())) err << cmd << ": " << line << '\n';
+  for (const auto& line : summarise(r.warnings())) err << cmd << ": warning: " << line << '\n';
 }
 
 }  // namespace sd::cli

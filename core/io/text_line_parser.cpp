@@ -10,36 +10,20 @@ namespace {
 constexpr std::size_t kMaxColumns = 256;
 }
 
-bool TextLineParser::setColumns(const std::vector<std::string>& names, const UnitOverrides& units, double g_m_s2,
+bool TextLineParser::setColumns(const std::vector<std::string>& names, UnitOverrides units, double g_m_s2,
                                 double sample_rate_hz, std::string& error) {
   fields_ = 0;
-  count_timed_ = false;
-  sample_rate_hz_ = sample_rate_hz;
   if (names.empty() || names.size() > kMaxColumns) {
     error = names.empty() ? "no column names" : "more than " + std::to_string(kMaxColumns) + " columns";
     return false;
   }
-  if (!mapColumns(names, units, g_m_s2, map_, error)) {
-    if (!(sample_rate_hz > 0.0) || map_.time >= 0) return false;
-    // No time column but a known rate: map once more with a virtual time column past the last real one,
-    // which parse() never reads (the row count times the row).
-    std::vector<std::string> with_time = names;
-    with_time.emplace_back("time_s");
-    std::string second;
-    if (!mapColumns(with_time, units, g_m_s2, map_, second)) {
-      error = second;
-      return false;
-    }
-    map_.columns.pop_back();
-    count_timed_ = true;
-    error.clear();
-  }
+  units.time_optional = units.time_optional || sample_rate_hz > 0.0;
+  if (!mapColumns(names, units, g_m_s2, map_, error)) return false;
   fields_ = map_.columns.size();
   return true;
 }
 
-TextLineParser::Result TextLineParser::parse(std::string_view t, ImuSample& s, std::string& reason,
-                                             std::uint64_t row_index) const {
+TextLineParser::Result TextLineParser::parse(std::string_view t, ImuSample& s, std::string& reason) const {
   if (t.empty() || t.front() == '#') return Result::Skip;
   std::string_view f[kMaxColumns];
   const std::size_t n = text::splitFields(t, f, kMaxColumns);
@@ -54,16 +38,13 @@ TextLineParser::Result TextLineParser::parse(std::string_view t, ImuSample& s, s
       return true;
     }
     reason = "column " + std::to_string(c + 1) +
-             (st == text::NumberStatus::NotFinite ? ": non-finite value '" : ": not a number: '") + std::string(f[c]) +
-             "'";
+             (st == text::NumberStatus::NotFinite ? ": non-finite value '" : ": not a number: '") + text::echo(f[c]);
     return false;
   };
-  double v[7];
-  if (count_timed_) {
-    v[0] = static_cast<double>(row_index) / sample_rate_hz_;
-  } else if (!number(map_.time, v[0], false)) {
-    return Result::Bad;
-  }
+  double v[7] = {0, 0, 0, 0, 0, 0, 0};
+  // The stamp, or the counter that stands for it (text_sample_reader.hpp, TimeBase).
+  const int time_column = map_.time >= 0 ? map_.time : map_.counter;
+  if (time_column >= 0 && !number(time_column, v[0], false)) return Result::Bad;
   for (int i = 0; i < 3; ++i) {
     if (!number(map_.angular[static_cast<std::size_t>(i)], v[1 + i], false)) return Result::Bad;
   }

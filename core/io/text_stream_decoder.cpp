@@ -4,6 +4,7 @@
 
 #include "core/io/text_fields.hpp"
 #include "core/io/vectornav.hpp"
+#include "core/nav/axes_map.hpp"
 
 namespace sd {
 
@@ -46,6 +47,10 @@ std::string joined(const std::vector<std::string>& names) {
 
 TextStreamDecoder::TextStreamDecoder(Options options) : options_(std::move(options)) {
   parser_.setNegateAccel(options_.negate_accel);
+  if (!options_.axes.empty()) {
+    C_body_sensor_ = parseAxesSpec(options_.axes, error_);
+    if (!C_body_sensor_) return;
+  }
   if (options_.protocol == Protocol::VectorNav) {
     if (!(options_.sample_rate_hz > 0.0)) {
       error_ = "VectorNav sentences carry no time: give the unit's output rate (--sample-rate HZ)";
@@ -213,12 +218,14 @@ void TextStreamDecoder::onTextLine(std::string_view t, double host_time_s) {
   }
   ImuSample s;
   std::string reason;
-  const auto r = parser_.parse(t, s, reason, row_index_);
+  const auto r = parser_.parse(t, s, reason);
   if (r == TextLineParser::Result::Skip) return;
   if (r == TextLineParser::Result::Bad) {
     bad(reason, true);
     return;
   }
+  // No time column: the row's place in the stream at the rate (a counter column is not used live).
+  if (parser_.countTimed()) s.time_s = static_cast<double>(row_index_) / options_.sample_rate_hz;
   ++row_index_;
   onRow(s, host_time_s);
 }
@@ -300,6 +307,8 @@ void TextStreamDecoder::deliver(ImuSample& s) {
   std::string gap;
   const bool rates = options_.protocol == Protocol::VectorNav || parser_.map().rates;
   sequencer_.finish(s, rates, gap);
+  // As every command applies --axes to what it reads (app/cli/input_options.hpp).
+  if (C_body_sensor_) applyAxes(s, *C_body_sensor_);
   if (!gap.empty()) warnings_.add({options_.source_name, line_number_, line_offset_, gap});
   if (s.has(sample_flags::kGap) && sequencer_.nominalInterval() > 0.0) {
     const double missed = std::round(s.dt_s / sequencer_.nominalInterval()) - 1.0;

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,6 +35,8 @@
 #include "core/io/text_line_parser.hpp"
 #include "core/nav/imu_sample.hpp"
 #include "core/nav/units.hpp"
+
+#include <Eigen/Core>
 
 namespace sd {
 
@@ -50,6 +53,7 @@ class TextStreamDecoder {
     std::size_t max_line_bytes = 1024;
     bool datagram_ends_line = false;  // UDP: the end of a datagram ends a line
     std::string source_name = "stream";
+    std::string axes;  // --axes SPEC (sensor -> body, core/nav/axes_map.hpp); empty: the sensor's axes are body
   };
   struct Counters {
     std::uint64_t bytes = 0;
@@ -106,6 +110,7 @@ class TextStreamDecoder {
   void bad(std::string reason, bool row_like);
 
   Options options_;
+  std::optional<Eigen::Matrix3d> C_body_sensor_;
   std::string error_;
   TextLineParser parser_;
   std::vector<std::string> names_;

@@ -102,6 +102,7 @@ struct TextSettings {
   double g_m_s2 = 9.80665;
   bool negate_accel = false;
   double sample_rate_hz = 0.0;  // times rows without a time column (VectorNav: required)
+  std::string axes;             // --axes SPEC, sensor -> body; empty: none
   int retry_interval_ms = 250;
   int silence_timeout_ms = 1500;
   int max_line_bytes = 1024;

@@ -36,6 +36,7 @@ TextStreamDecoder::Options textDecoderOptions(const TextSettings& t) {
   o.max_line_bytes = static_cast<std::size_t>(std::max(16, t.max_line_bytes));
   o.datagram_ends_line = t.transport == TextSettings::Transport::Udp;
   o.source_name = textSourceName(t);
+  o.axes = t.axes;
   return o;
 }
 
@@ -92,7 +93,8 @@ std::string TextSource::sectionJson() const {
          ", \"columns_from\": " + jsonText(decoder_.mappingSource()) + ", \"operator_columns\": " +
          jsonText(settings_.columns) + ", \"time_unit\": " + jsonText(settings_.time_unit) + ", \"gyro_unit\": " +
          jsonText(settings_.gyro_unit) + ", \"accel_unit\": " + jsonText(settings_.accel_unit) +
-         ", \"negate_accel\": " + (settings_.negate_accel ? "true" : "false") + ", \"sample_rate_hz\": " + rate +
+         ", \"negate_accel\": " + (settings_.negate_accel ? "true" : "false") + ", \"axes\": " +
+         jsonText(settings_.axes.empty() ? "x,y,z" : settings_.axes) + ", \"sample_rate_hz\": " + rate +
          ", \"lines\": " + n(c.lines) + ", \"bad_lines\": " + n(c.bad_lines) + ", \"non_text_lines\": " +
          n(c.non_text_lines) + ", \"overlong_lines\": " + n(c.overlong_lines) + ", \"cut_lines\": " +
          n(c.cut_lines) + ", \"unmapped_lines\": " + n(c.unmapped_lines) + ", \"checksum_failures\": " +
