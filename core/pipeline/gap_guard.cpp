@@ -22,6 +22,7 @@ using es::kVel;
 constexpr double kUniformHeadingVar = std::numbers::pi * std::numbers::pi / 3.0;
 // The tilt prior levelling starts from: wide against any cart or foot tilt error it must replace.
 constexpr double kRelevelPrior_rad = 0.2;
+constexpr double kOneG_m_s2 = 9.80665;
 
 // Adds attitude noise q (NED, variances) that moves no position or velocity: dr and dv stay, so
 // e_r = dr - [r x] phi and e_v = dv - [v x] phi take -[r x] and -[v x] of it (noise gain G =
@@ -52,8 +53,14 @@ GapCheck GapGuard::check(const ImuSample& s) {
     c.sample.dtheta_rad = s.gyro_rad_s * t;
     c.sample.dvel_m_s = s.accel_m_s2 * t;
   } else {
-    c.sample.dtheta_rad = s.dtheta_rad * (t / s.dt_s);
-    c.sample.dvel_m_s = s.dvel_m_s * (t / s.dt_s);
+    // Increments only: they may cover the whole interval (an integrating logger) or just one period
+    // (a logger that restarted its counts). A body's specific force is near 1 g, so the reading
+    // whose force is nearer 1 g tells which.
+    const double f_whole = s.dvel_m_s.norm() / s.dt_s, f_one = s.dvel_m_s.norm() / t;
+    if (std::abs(f_whole - kOneG_m_s2) < std::abs(f_one - kOneG_m_s2)) {
+      c.sample.dtheta_rad = s.dtheta_rad * (t / s.dt_s);
+      c.sample.dvel_m_s = s.dvel_m_s * (t / s.dt_s);
+    }
   }
   c.sample.flags |= sample_flags::kGap;
   return c;

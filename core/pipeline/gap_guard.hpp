@@ -57,8 +57,9 @@ class GapGuard {
   explicit GapGuard(const GapOptions& options) : options_(options) {}
   const GapOptions& options() const { return options_; }
 
-  // Classifies a sample (dt_s > 0) and, after a gap, trims it to the typical interval (the rate over
-  // the trimmed interval is the sample's mean rate).
+  // Classifies a sample (dt_s > 0) and, after a gap, trims it to the typical interval: with rates,
+  // increments = rate x interval; increments only, scaled to the interval when they cover the whole
+  // gap, kept when they cover one period (whichever makes the specific force nearer 1 g).
   GapCheck check(const ImuSample& s);
   double typicalInterval_s() const { return typical_dt_s_; }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -128,4 +129,42 @@ TEST(ExportTrack, BadOutputsAreErrors) {
   EXPECT_NE(error.find("no track points"), std::string::npos) << error;
   EXPECT_FALSE(writeGpx("/nonexistent-dir/t.gpx", spiral(), {}, {}, error));
   EXPECT_NE(error.find("/nonexistent-dir/t.gpx: cannot open for writing"), std::string::npos) << error;
+}
+
+TEST(ExportTrack, AGapBreaksTheTrackInKmlAndGpx) {
+  // The spiral with 18 s missing after t = 8 s (the samples of 8..10 s stand for those after a replug).
+  auto p = spiral();
+  std::vector<TrackPoint> g;
+  for (const TrackPoint& q : p) {
+    if (q.time_s > 8.0 && q.time_s <= 10.0) continue;
+    g.push_back(q);
+    if (q.time_s > 10.0 && g[g.size() - 2].time_s <= 8.0) g.back().break_before = true;
+  }
+  // Both ends of the gap are kept, whatever the decimation grid says.
+  const auto keep = decimateTrack(g, 0.7);
+  std::size_t brk = 0;
+  while (!g[brk].break_before) ++brk;
+  EXPECT_NE(std::find(keep.begin(), keep.end(), brk), keep.end());
+  EXPECT_NE(std::find(keep.begin(), keep.end(), brk - 1), keep.end());
+
+  std::string error;
+  const std::string kml = test::scratchPath("gap.kml"), gpx = test::scratchPath("gap.gpx");
+  ASSERT_TRUE(writeKml(kml, g, {}, {}, error)) << error;
+  ASSERT_TRUE(writeGpx(gpx, g, {}, {}, error)) << error;
+  const auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t i = text.find(what); i != std::string::npos; i = text.find(what, i + 1)) ++n;
+    return n;
+  };
+  const std::string k = test::readFile(kml), x = test::readFile(gpx);
+  EXPECT_EQ(count(k, "<MultiGeometry>"), 1u);
+  EXPECT_EQ(count(k, "<LineString>"), 2u);
+  EXPECT_EQ(count(x, "<trkseg>"), 2u);
+  // The second stretch starts at the first point after the gap.
+  char first_after[96];
+  std::snprintf(first_after, sizeof first_after, "<trkseg>\n<trkpt lat=\"%.9f\"", g[brk].lat_deg);
+  EXPECT_NE(x.find(first_after), std::string::npos);
+  // Without a gap: one line, as before.
+  ASSERT_TRUE(writeKml(kml, p, {}, {}, error)) << error;
+  EXPECT_EQ(count(test::readFile(kml), "<MultiGeometry>"), 0u);
 }

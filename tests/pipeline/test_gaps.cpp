@@ -110,6 +110,14 @@ TEST(GapGuard, FindsFlaggedGapsAndTimeJumpsAndTrimsTheSampleAfter) {
   ASSERT_TRUE(j.gap());
   EXPECT_NEAR((j.sample.dvel_m_s / j.sample.dt_s - f).norm(), 0.0, 1e-12);
   EXPECT_TRUE(j.sample.has(sample_flags::kGap));
+  // A logger that restarted its counts: the increments cover one period only, and are kept.
+  ImuSample one = inc;
+  one.time_s += 30.0;
+  one.dt_s = 30.0;
+  one.dvel_m_s = f * T;
+  const GapCheck o = g.check(one);
+  ASSERT_TRUE(o.gap());
+  EXPECT_NEAR((o.sample.dvel_m_s - f * T).norm(), 0.0, 1e-12);
 }
 
 TEST(GapGuard, UncertaintyGrowsByTheMotionBounds) {
@@ -136,8 +144,17 @@ TEST(GapGuard, UncertaintyGrowsByTheMotionBounds) {
   const ErrorCovariance S = covarianceAcrossGap(P, 0.02, b, noise, r, v, false);
   const double dv = b.accel_m_s2 * 0.02, dr = 0.5 * b.accel_m_s2 * 0.02 * 0.02;
   EXPECT_NEAR(S(es::kVel, es::kVel), 1e-4 + dv * dv, 1e-12);
-  EXPECT_NEAR(S(es::kPos + 1, es::kPos + 1) - 1e-6, dr * dr + 1e-6 * 0.02 * 0.02, 1e-7);
-  EXPECT_NEAR(S(es::kPos, es::kVel), 0.02 * 1e-4, 1e-9);
+  // The position about the estimate, dr = e_r + [r x] phi, grows by e_v t and the acceleration bound;
+  // the attitude noise of the gap leaves it alone.
+  const auto drCov = [&](const ErrorCovariance& c) {
+    Eigen::Matrix<double, 3, 6> t;
+    t << Eigen::Matrix3d::Identity(), skew(r);
+    return Eigen::Matrix3d(t * posAttBlock(c) * t.transpose());
+  };
+  const Eigen::Matrix3d grown = drCov(S) - drCov(P);
+  EXPECT_NEAR(grown(1, 1), dr * dr + 0.02 * 0.02 * 1e-6, 1e-12);
+  EXPECT_NEAR(grown(0, 0), dr * dr + 0.02 * 0.02 * 1e-4, 1e-12);
+  EXPECT_NEAR(S(es::kPos, es::kVel), 0.02 * 1e-4, 1e-12);
   const double turn = b.turn_rate_rad_s * 0.02;
   EXPECT_NEAR(S(es::kAtt + 2, es::kAtt + 2), 1e-6 + turn * turn, 1e-12);
 }
@@ -216,10 +233,15 @@ TEST(PipelineGaps, AFileWithATimeJumpGivesTheSameAsAFlaggedGap) {
 }
 
 TEST(PipelineGaps, WithoutAidingTheGapAddsNoMotion) {
-  // Pure INS drifts at rest anyway (imu300cc: metres in 30 s); the gap must not add the 100 m the
-  // one-step integration gave. Compare with the same run without the gap over the same samples.
-  const StillRun gap = stillWithGap(30.0, 10.0, 18.0, true, AidingMode::None);
-  const PipelineOutput& last = gap.outputs.back();
-  EXPECT_LT(last.nav.vel_n_m_s.norm(), 1.0);
-  EXPECT_LT(horizontalOffset(last.nav, gap.truth), 10.0);
+  // Pure INS drifts at rest anyway (imu300cc: metres in 30 s), but the gap itself adds nothing: the
+  // position does not move across it (the velocity is unknown, so not coasted) and the velocity
+  // starts again from zero (one-step integration gave ~100 m and -21 m/s here).
+  const StillRun run = stillWithGap(30.0, 10.0, 18.0, true, AidingMode::None);
+  std::size_t k = 1;
+  while (k < run.outputs.size() && !(run.outputs[k].gap_before_s > 0.0)) ++k;
+  ASSERT_LT(k, run.outputs.size());
+  const PipelineOutput &before = run.outputs[k - 1], &after = run.outputs[k];
+  EXPECT_LT(horizontalOffset(after.nav, before.nav), 9.81 * kT * kT);  // one sample from rest
+  EXPECT_LT(after.nav.vel_n_m_s.norm(), 9.81 * kT);
+  EXPECT_GT(before.nav.vel_n_m_s.norm(), 10.0 * after.nav.vel_n_m_s.norm());  // the drift before did not carry over
 }
