@@ -132,6 +132,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   NavState start;
   std::vector<PipelineOutput> kept;  // the whole run, for the smoother
   double gap_total_s = 0.0;
+  bool smoothed = false;
   auto emit = [&](const PipelineOutput& o) {
     gap_total_s += o.gap_before_s;
     if (smooth) kept.push_back(o);
@@ -149,7 +150,8 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   }
   if (pipeline) {
     for (const PipelineOutput& out : pipeline->finish()) emit(out);
-    if (smooth && !pipeline->smooth(kept) && pipeline->gaps() > 0) {
+    smoothed = smooth && pipeline->smooth(kept);
+    if (smooth && !smoothed && pipeline->gaps() > 0) {
       io.err << "strapdown process: --smooth: not across link gaps; the forward solution is written\n";
     }
     if (smooth) {
@@ -183,7 +185,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "1-sigma      N %.3f m  E %.3f m  D %.3f m  yaw %.2f deg%s\n", last.sigma_pos_ned_m.x(),
                   last.sigma_pos_ned_m.y(), last.sigma_pos_ned_m.z(), units::radToDeg(last.sigma_yaw_rad),
-                  smooth ? " (smoothed)" : "");
+                  smoothed ? " (smoothed)" : "");
     io.out << buf;
   }
   return kExitOk;
