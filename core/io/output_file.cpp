@@ -19,10 +19,31 @@ namespace {
 
 std::string reason() { return std::strerror(errno); }
 
-// An existing path that is not a regular file or directory: written in place, never renamed over.
-bool isSpecialFile(const std::string& path) {
+bool underDevOrProc(const fs::path& p) {
+  const std::string s = fs::absolute(p).lexically_normal().string();
+  return s.rfind("/dev/", 0) == 0 || s.rfind("/proc/", 0) == 0;
+}
+
+// Written in place, never renamed over: an existing path that is not a regular file or directory (a
+// device, a FIFO), and anything under /dev or /proc or linked there (/dev/stdout is a link to
+// /proc/self/fd/1: renaming onto it would replace the link, not write to the shell's redirection).
+bool writtenInPlace(const std::string& path) {
+  if (underDevOrProc(path)) return true;
+  std::error_code ec;
+  if (fs::is_symlink(path, ec)) {
+    const fs::path target = fs::read_symlink(path, ec);
+    if (!ec && underDevOrProc(target.is_absolute() ? target : fs::path(path).parent_path() / target)) return true;
+  }
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+}
+
+// Where the bytes finally go: a symbolic link's target (the link stays a link), else the path.
+std::string finalPath(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_symlink(path, ec)) return path;
+  const fs::path target = fs::weakly_canonical(path, ec);
+  return ec ? path : target.string();
 }
 
 fs::path resolved(const std::string& path) {
@@ -42,9 +63,9 @@ bool sameFile(const struct stat& st, const FileId& id) { return st.st_dev == id.
 }  // namespace
 
 std::string partialPathFor(const std::string& path) {
-  if (path == "-" || isSpecialFile(path)) return {};
+  if (path == "-" || writtenInPlace(path)) return {};
   static std::atomic<unsigned> counter{0};
-  const fs::path p(path);
+  const fs::path p(finalPath(path));
   const std::string name = "." + p.filename().string() + ".partial-" + std::to_string(::getpid()) + "-" +
                            std::to_string(counter.fetch_add(1));
   return (p.parent_path() / name).string();
@@ -55,7 +76,7 @@ bool renameIntoPlace(const std::string& partial, const std::string& path, std::s
   const int fd = ::open(partial.c_str(), O_RDONLY | O_CLOEXEC);
   const bool synced = fd >= 0 && ::fsync(fd) == 0;
   if (fd >= 0) ::close(fd);
-  if (!synced || std::rename(partial.c_str(), path.c_str()) != 0) {
+  if (!synced || std::rename(partial.c_str(), finalPath(path).c_str()) != 0) {
     error = path + ": write failed: " + reason();
     ::unlink(partial.c_str());
     return false;
