@@ -78,5 +78,5 @@ TEST(CliExportTrack, NeedsAnOutputAndAWritablePath) {
   EXPECT_NE(r.err.find("nothing to write"), std::string::npos) << r.err;
   r = test::runCli({"export", run, "--kml", "/nonexistent-dir/t.kml"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("/nonexistent-dir/t.kml: cannot open for writing"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--kml /nonexistent-dir/t.kml: no such directory /nonexistent-dir"), std::string::npos) << r.err;
 }

@@ -72,7 +72,7 @@ TEST(CliProcess, BadInputIsReportedAndMissingFileFails) {
   EXPECT_EQ(r.code, cli::kExitInput);
   r = runCli({"process", test::scratchPath("nope.txt"), "--init-lla", "45,7,0"});
   EXPECT_EQ(r.code, cli::kExitInput);
-  EXPECT_NE(r.err.find("nope.txt: cannot open file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nope.txt: cannot open: No such file or directory"), std::string::npos) << r.err;
 }
 
 TEST(CliProcess, VersionAndHelp) {

@@ -67,9 +67,13 @@ TEST(CliConvert, BadInputIsReportedAndPoliciesApply) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "strapdown convert: " + input + ":12: column 5: not a number: 'zz'\n");
   EXPECT_EQ(r.out, "converted    6 samples over 0.029 s, 1 rejected, 0 warnings\n");
+  const std::string whole = test::readFile(output);
   r = runCli({"convert", input, "--output", output, "--on-error", "stop"});
   EXPECT_EQ(r.code, cli::kExitInput);
-  EXPECT_EQ(lines(test::readFile(output)).size(), 4u);  // header + the three rows before the bad line
+  // A failed command leaves no half file: the first run's output (header + 6 rows) is still there whole,
+  // not the three rows read before the bad line (docs/cli.md, "Outputs").
+  EXPECT_EQ(test::readFile(output), whole);
+  EXPECT_EQ(lines(whole).size(), 7u);
 }
 
 TEST(CliConvert, UsageAndInputErrors) {

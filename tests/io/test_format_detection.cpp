@@ -54,7 +54,7 @@ TEST(FormatDetection, SaysWhyWhenUnsure) {
   EXPECT_EQ(error, path + ": cannot tell the format: no numeric data row in the first 12 bytes; use --format "
                           "gyroview, csv, increments or dmu");
   EXPECT_EQ(detectFormat(test::scratchPath("d_none"), error), "");
-  EXPECT_EQ(error, test::scratchPath("d_none") + ": cannot open file");
+  EXPECT_EQ(error, test::scratchPath("d_none") + ": cannot open file: No such file or directory");
 }
 
 TEST(FormatDetection, UnknownFormatName) {

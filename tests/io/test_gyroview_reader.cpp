@@ -158,7 +158,8 @@ TEST(GyroViewReader, ThroughOpenReaderWithOptions) {
   ASSERT_TRUE(r->next(s));
   EXPECT_DOUBLE_EQ(s.accel_m_s2.z(), 9.8);
   EXPECT_FALSE(openReader(test::scratchPath("gv_missing.txt"), o, error));
-  EXPECT_EQ(error, test::scratchPath("gv_missing.txt") + ": byte 0: cannot open file");
+  // openReader asks the system first (docs/cli.md, "Outputs and inputs").
+  EXPECT_EQ(error, test::scratchPath("gv_missing.txt") + ": cannot open: No such file or directory");
 }
 
 TEST(GyroViewReader, AWildTimeJumpIsAGapNotACrash) {
