@@ -116,11 +116,11 @@ TEST(CliSimulate, UnwritableFilesFailWithTheirPath) {
   const std::string nowhere = test::scratchPath("no/such/dir/x.txt");
   auto r = runCli({"simulate", "--scenario", "static", "--duration", "1", "--output", nowhere});
   EXPECT_EQ(r.code, cli::kExitInput);
-  EXPECT_NE(r.err.find(nowhere + ": cannot open for writing"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--output " + nowhere + ": no such directory"), std::string::npos) << r.err;
   r = runCli({"simulate", "--scenario", "static", "--duration", "1", "--output", test::scratchPath("ok.txt"),
               "--truth", nowhere});
   EXPECT_EQ(r.code, cli::kExitInput);
-  EXPECT_NE(r.err.find(nowhere + ": cannot open for writing"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--truth " + nowhere + ": no such directory"), std::string::npos) << r.err;
 }
 
 TEST(CliSimulate, HelpHasExamples) {
