@@ -28,7 +28,19 @@ CsvReader::CsvReader(const std::string& path, const CsvOptions& options)
     else if (map_.time < 0) setTimeBase(TimeBase::Index, options.sample_rate_hz);
     else if (stampsTooRough(path, options.sample_rate_hz)) setTimeBase(TimeBase::Index, options.sample_rate_hz, true);
   }
-  for (const auto& name : map_.ignored) warn({path, data_line_ > 1 ? data_line_ - 1 : 0, 0, "column '" + name + "' ignored"});
+  // One line for all of them: a published log has many columns this product does not use.
+  if (!map_.ignored.empty()) {
+    std::string text = map_.ignored.size() == 1 ? "column '" + map_.ignored[0].substr(0, 200) + "' ignored"
+                                                : std::to_string(map_.ignored.size()) + " columns ignored:";
+    for (std::size_t i = 0; map_.ignored.size() > 1 && i < map_.ignored.size(); ++i) {
+      if (text.size() > 300) {
+        text += " ...";
+        break;
+      }
+      text += (i > 0 ? ", '" : " '") + map_.ignored[i].substr(0, 60) + "'";
+    }
+    warn({path, data_line_ > 1 ? data_line_ - 1 : 0, 0, text});
+  }
 }
 
 // Scans the lines before the first data row for the header: the last non-comment text line, else the

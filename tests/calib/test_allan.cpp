@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <random>
 
 #include "core/calib/allan.hpp"
+#include "core/io/reader_factory.hpp"
 
 using namespace sd;
 
@@ -82,4 +85,80 @@ TEST(Allan, RefusesShortAndWarnsUnderTenMinutes) {
   const auto r = allanDeviation(noise(5.0 / 60.0, 100.0, 1e-3, 0, 1), {}, error);  // 5 min, 30,000
   ASSERT_TRUE(r);
   EXPECT_NE(r->warning.find("under 600 s"), std::string::npos) << r->warning;
+}
+
+namespace {
+std::vector<ImuSample> uneven(double hours, double N, unsigned seed) {
+  // White noise on a gravity-carrying accel axis, stamps stepping 10-12 ms with 2 % doubled steps (as
+  // RepoIMU's Pendulum record). Each rate is its interval's mean, so the noise density is the same.
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<ImuSample> v;
+  double t = 0.0;
+  while (t < hours * 3600.0) {
+    ImuSample s;
+    s.dt_s = (u(rng) < 0.02 ? 0.02 : 0.010 + 0.002 * u(rng));
+    t += s.dt_s;
+    s.time_s = t;
+    for (int i = 0; i < 3; ++i) {
+      s.gyro_rad_s(i) = N / std::sqrt(s.dt_s) * nd(rng);
+      s.accel_m_s2(i) = N / std::sqrt(s.dt_s) * nd(rng);
+    }
+    s.accel_m_s2.z() -= 9.81;
+    rateToIncrement(s);
+    v.push_back(s);
+  }
+  return v;
+}
+}  // namespace
+
+TEST(Allan, UnevenStampsAreResampledWithAMessageOrRefused) {
+  // 20 min of white noise N = 1e-3 on uneven stamps: the gravity axis must read the same N as the
+  // others (without resampling its short-tau deviation is g x the interval jitter, ~300x too large).
+  const double N = 1e-3;
+  const auto v = uneven(1.0 / 3.0, N, 5);
+  std::string error;
+  const auto r = allanDeviation(v, {}, error);
+  ASSERT_TRUE(r) << error;
+  EXPECT_TRUE(r->resampled);
+  EXPECT_NE(r->note.find("time stamps are uneven: intervals 0.01-0.02 s"), std::string::npos) << r->note;
+  for (int axis = 0; axis < 6; ++axis) {
+    const auto& f = r->fit[static_cast<std::size_t>(axis)];
+    std::printf("[ measured ] uneven axis %d N %.4g (slope region %.3g-%.3g s, from slope %d), fit N %.4g\n", axis,
+                f.N, f.n_tau_lo_s, f.n_tau_hi_s, f.n_from_slope ? 1 : 0, f.N_fit);
+    EXPECT_TRUE(f.n_from_slope) << axis;
+    EXPECT_NEAR(f.N, N, 0.10 * N) << axis;  // 10 %: the interpolation smooths the shortest taus slightly
+  }
+  AllanOptions refuse;
+  refuse.resample_uneven = false;
+  EXPECT_FALSE(allanDeviation(v, refuse, error));
+  EXPECT_NE(error.find("assumes equal intervals"), std::string::npos) << error;
+}
+
+TEST(Allan, PendulumStaticSegmentWhenPresent) {
+  // RepoIMU Pendulum_Test01a_Static_Segment_1 (../shared/data/real): stamps 0.010-0.08 s. The issue's
+  // figure: a short-tau deviation 290x too large on the gravity axis (x here). Read as published.
+  const char* env = std::getenv("STRAPDOWN_SHARED_DIR");
+  const std::string path =
+      std::string(env ? env : STRAPDOWN_SHARED_DIR) + "/data/real/Pendulum_Test01a_Static_Segment_1.csv";
+  if (!std::ifstream(path)) GTEST_SKIP() << "no ../shared/data/real";
+  std::string error;
+  auto reader = openReader(path, ReaderOptions{}, error);
+  ASSERT_TRUE(reader) << error;
+  std::vector<ImuSample> v;
+  ImuSample s;
+  while (reader->next(s)) v.push_back(s);
+  ASSERT_GT(v.size(), 16000u);
+  const auto r = allanDeviation(v, {}, error);
+  ASSERT_TRUE(r) << error;
+  EXPECT_TRUE(r->resampled);
+  EXPECT_FALSE(r->note.empty());
+  // The same accelerometer noise on the three axes: the gravity axis within 3x of the others at the
+  // shortest tau (before: 290x).
+  const auto& p0 = r->points.front();
+  const double other = std::max(p0.adev(4), p0.adev(5));
+  std::printf("[ measured ] Pendulum tau %.4g s: accel adev x %.4g y %.4g z %.4g m/s^2 (x/max(y,z) %.2f)\n",
+              p0.tau_s, p0.adev(3), p0.adev(4), p0.adev(5), p0.adev(3) / other);
+  EXPECT_LT(p0.adev(3), 3.0 * other);
 }

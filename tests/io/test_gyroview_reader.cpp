@@ -167,9 +167,20 @@ TEST(GyroViewReader, AWildTimeJumpIsAGapNotACrash) {
                                                              "1e300 0 0 0 0 0 1 25 1\n");
   GyroViewReader r(path, GyroViewOptions{});
   const auto s = readAll(r);
-  ASSERT_EQ(s.size(), 3u);
-  EXPECT_TRUE(s[2].has(sample_flags::kGap));
-  ASSERT_EQ(r.warnings().count(), 1u);
-  EXPECT_EQ(r.warnings().kept()[0].message(),
-            path + ":11: gap of 1e+300 s before this row (about 2e+302 samples missing)");
+  // Since issue 19: a time beyond 1e11 s is no time at all: a bad row (docs/formats.md, Time stamps).
+  ASSERT_EQ(s.size(), 2u);
+  ASSERT_EQ(r.problems().count(), 1u);
+  EXPECT_EQ(r.problems().kept()[0].message(), path + ":11: implausible time 1e+300 s (beyond 1e+11 s)");
+  // A jump within that range on the last row is a gap, its sample count computed in double.
+  const auto far = test::writeFile("gv_far.txt", kHeader + "0 0 0 0 0 0 1 25 1
+0.005 0 0 0 0 0 1 25 1
+"
+                                                           "9e10 0 0 0 0 0 1 25 1
+");
+  GyroViewReader r2(far, GyroViewOptions{});
+  const auto s2 = readAll(r2);
+  ASSERT_EQ(s2.size(), 3u);
+  EXPECT_TRUE(s2[2].has(sample_flags::kGap));
+  ASSERT_EQ(r2.warnings().count(), 1u);
+  EXPECT_EQ(r2.warnings().kept()[0].message(), far + ":11: gap of 9e+10 s before this row (about 1.8e+13 samples missing)");
 }
