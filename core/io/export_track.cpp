@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -40,6 +41,20 @@ bool save(const std::string& path, const std::string& text, std::string& error) 
   return true;
 }
 
+// A track with a non-finite coordinate is refused whole: "-nan" in a KML or GPX is garbage reported as
+// success (issue 19). The readers let no non-finite value through; this is the last line.
+bool finiteTrack(const std::string& path, const std::vector<TrackPoint>& points, std::string& error) {
+  for (const TrackPoint& p : points) {
+    if (std::isfinite(p.lat_deg) && std::isfinite(p.lon_deg) && std::isfinite(p.height_m) && std::isfinite(p.time_s))
+      continue;
+    char when_s[40];
+    std::snprintf(when_s, sizeof when_s, "%.6g", p.time_s);
+    error = path + ": the solution is not finite at " + when_s + " s; no track written";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::size_t> decimateTrack(const std::vector<TrackPoint>& points, double min_interval_s) {
@@ -74,6 +89,7 @@ std::string xmlEscape(const std::string& s) {
 bool writeKml(const std::string& path, const std::vector<TrackPoint>& points,
               const std::vector<ExportAnnotation>& annotations, const TrackOptions& options, std::string& error) {
   if (points.empty()) return error = path + ": no track points to write", false;
+  if (!finiteTrack(path, points, error)) return false;
   std::string t = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n";
   t += "<name>" + xmlEscape(options.name) + "</name>\n";
   t += "<Style id=\"track\"><LineStyle><color>ffb4771f</color><width>3</width></LineStyle></Style>\n";
@@ -97,6 +113,7 @@ bool writeKml(const std::string& path, const std::vector<TrackPoint>& points,
 bool writeGpx(const std::string& path, const std::vector<TrackPoint>& points,
               const std::vector<ExportAnnotation>& annotations, const TrackOptions& options, std::string& error) {
   if (points.empty()) return error = path + ": no track points to write", false;
+  if (!finiteTrack(path, points, error)) return false;
   std::string t = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<gpx version=\"1.1\" creator=\"Strapdown Studio\" "
                   "xmlns=\"http://www.topografix.com/GPX/1/1\">\n";
   t += "<metadata><name>" + xmlEscape(options.name) + "</name></metadata>\n";

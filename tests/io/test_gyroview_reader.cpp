@@ -172,11 +172,8 @@ TEST(GyroViewReader, AWildTimeJumpIsAGapNotACrash) {
   ASSERT_EQ(r.problems().count(), 1u);
   EXPECT_EQ(r.problems().kept()[0].message(), path + ":11: implausible time 1e+300 s (beyond 1e+11 s)");
   // A jump within that range on the last row is a gap, its sample count computed in double.
-  const auto far = test::writeFile("gv_far.txt", kHeader + "0 0 0 0 0 0 1 25 1
-0.005 0 0 0 0 0 1 25 1
-"
-                                                           "9e10 0 0 0 0 0 1 25 1
-");
+  const auto far = test::writeFile("gv_far.txt", kHeader + "0 0 0 0 0 0 1 25 1\n0.005 0 0 0 0 0 1 25 1\n"
+                                                           "9e10 0 0 0 0 0 1 25 1\n");
   GyroViewReader r2(far, GyroViewOptions{});
   const auto s2 = readAll(r2);
   ASSERT_EQ(s2.size(), 3u);

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "core/io/csv_columns.hpp"
+#include "core/io/export_track.hpp"
 #include "core/io/reader_factory.hpp"
 #include "tests/test_util.hpp"
 
@@ -263,4 +264,17 @@ TEST(RealLogs, WarningsAreSummarisedPerKind) {
   EXPECT_EQ(lines[0], "f.csv:2: duplicate time 0.5 s after 0.5 s");
   EXPECT_EQ(lines[10], "... 3 more of 'column: non-finite value' (3 in all)");
   EXPECT_EQ(lines[11], "... 190 more of 'duplicate time' (200 in all)");
+}
+
+TEST(RealLogs, ANonFiniteTrackIsNeverWritten) {
+  std::vector<TrackPoint> points(3);
+  for (std::size_t i = 0; i < 3; ++i) points[i] = {0.1 * static_cast<double>(i), 51.45, -2.6, 10.0};
+  points[2].height_m = std::nan("");
+  const std::string kml = test::scratchPath("rl_nan.kml"), gpx = test::scratchPath("rl_nan.gpx");
+  std::string error;
+  EXPECT_FALSE(writeKml(kml, points, {}, TrackOptions{}, error));
+  EXPECT_EQ(error, kml + ": the solution is not finite at 0.2 s; no track written");
+  EXPECT_FALSE(writeGpx(gpx, points, {}, TrackOptions{}, error));
+  EXPECT_FALSE(std::ifstream(kml).good());
+  EXPECT_FALSE(std::ifstream(gpx).good());
 }
