@@ -154,11 +154,25 @@ std::vector<std::string> headerNames(const std::vector<std::string>& text_lines)
   if (text_lines.empty()) return {};
   std::vector<std::string> axis = splitHeader(text_lines.back());
   if (text_lines.size() < 2) return axis;
-  std::vector<std::string> group = splitHeader(text_lines[text_lines.size() - 2]);
-  // A group row leaves cells empty under its spans (or ends early, its trailing cells dropped); an
-  // axis row has no more groups than columns.
-  const bool has_blank = std::any_of(group.begin(), group.end(), [](const std::string& g) { return g.empty(); });
-  if (group.empty() || group.size() > axis.size() || (!has_blank && group.size() == axis.size())) return axis;
+  const std::string& group_line = text_lines[text_lines.size() - 2];
+  std::vector<std::string> group = splitHeader(group_line);
+  // A group row leaves cells empty under its spans (RepoIMU's "IMU Acceleration;;;"), an axis row
+  // often under the groups of one column (";X;Y;Z"); a title line over a header has neither and is
+  // not a group row. A group row has no more cells than the axis row.
+  auto blankCell = [](std::string_view line) {
+    const std::string_view t = trimView(line);
+    if (t.empty()) return false;
+    const char d = t.find(',') != std::string_view::npos ? ',' : t.find(';') != std::string_view::npos ? ';' : '\t';
+    if (t.front() == d || t.back() == d) return true;
+    for (std::size_t i = t.find(d); i != std::string_view::npos; i = t.find(d, i + 1)) {
+      std::size_t j = i + 1;
+      while (j < t.size() && (t[j] == ' ' || (d != '\t' && t[j] == '\t'))) ++j;
+      if (j < t.size() && t[j] == d) return true;
+    }
+    return false;
+  };
+  if (group.empty() || group.size() > axis.size() || !(blankCell(group_line) || blankCell(text_lines.back())))
+    return axis;
   std::vector<std::string> names(axis.size());
   std::string current;
   for (std::size_t c = 0; c < axis.size(); ++c) {

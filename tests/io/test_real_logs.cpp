@@ -53,6 +53,7 @@ TEST(RealLogs, TwoRowHeaderNamesAreCombined) {
   // One header row, or two full rows (a title over names): the last row alone.
   EXPECT_EQ(headerNames({"a,b,c"}), (std::vector<std::string>{"a", "b", "c"}));
   EXPECT_EQ(headerNames({"x,y,z", "a,b,c"}), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(headerNames({"My log 2024", "time_s,gx,gy"}), (std::vector<std::string>{"time_s", "gx", "gy"}));
   EXPECT_EQ(splitHeader("a;b;c;"), (std::vector<std::string>{"a", "b", "c"}));
 }
 
