@@ -16,8 +16,10 @@
 #include "app/cli/export_outputs.hpp"
 #include "app/cli/initial_state_options.hpp"
 #include "app/cli/input_options.hpp"
+#include "app/cli/mount_options.hpp"
 #include "core/io/export_run.hpp"
 #include "core/io/export_track.hpp"
+#include "core/io/mount_header.hpp"
 #include "core/io/reader_factory.hpp"
 #include "core/io/run_format.hpp"
 #include "core/io/run_reader.hpp"
@@ -61,7 +63,8 @@ options:
   --init-lla LAT,LON,H start position, degrees and metres (default: the run's "initial"; required
                        for a file)
   --init-vel VN,VE,VD  start velocity NED, m/s (default: the run's, else 0,0,0)
-  --init-rpy R,P,Y     start attitude, degrees (default: the run's, else 0,0,0)
+  --init-rpy R,P,Y     start attitude, degrees (default: the run's, else 0,0,0; the vehicle's with a
+                       mount)
   --gravity MODEL      wgs84 (default) or seed
   --height-hold        hold the start height
   --aiding MODE        none (default), zupt or zupt+nhc
@@ -69,7 +72,7 @@ options:
   --imu PRESET         with aiding: noise figures of a preset (default: measured from the still start)
   --rest-capture-s S   length of the still start (default 5)
   --input-columns NAMES  csv input: names replacing the file's header (--columns of `process`)
-
+%MOUNT%
 examples:
   strapdown export runs/2026-12-14_101500 --csv run.csv --json run_meta.json
   strapdown export runs/cart --csv stops.csv --aiding zupt+nhc --smooth --from 30 --to 90 \
@@ -80,6 +83,12 @@ examples:
 exit codes: 0 done, 1 unreadable input or unwritable output (or no sample in the time range),
 2 usage error (unknown option or column, bad --from/--to, no output asked for, --pdf without Qt).
 )";
+
+std::string exportHelp() {
+  std::string h = kHelp;
+  h.replace(h.find("%MOUNT%"), 7, kMountOptionHelp);
+  return h;
+}
 
 std::string num(double v) {
   char buf[64];
@@ -101,10 +110,10 @@ bool copyFile(const std::string& from, const std::string& to, std::string& error
 int runExport(const std::vector<std::string>& argv, Io io) {
   std::set<std::string> valued =
       withInputOptions({"csv", "json", "pdf", "png", "svg", "kml", "gpx", "from", "to", "init-lla", "init-vel",
-                        "init-rpy", "gravity", "aiding", "imu", "rest-capture-s", "input-columns"});
+                        "init-rpy", "gravity", "aiding", "imu", "rest-capture-s", "input-columns", "mount-rpy"});
   const Args args(argv, valued, {"help", "height-hold", "smooth"});
   if (args.flag("help")) {
-    io.out << kHelp << '\n' << kInputOptionsHelp;
+    io.out << exportHelp() << '\n' << kInputOptionsHelp;
     return kExitOk;
   }
   if (args.positional().size() != 1) throw UsageError("expected exactly one RUN folder or FILE");
@@ -163,6 +172,12 @@ int runExport(const std::vector<std::string>& argv, Io io) {
                           : is_run         ? "--init-lla is needed: " + meta_path + " has no initial position"
                                            : "--init-lla is needed for a file (only run folders carry a start position)");
   applyInitialState(init, options.initial);
+  // A run keeps the mount it was recorded with; --mount-rpy overrides it.
+  if (const JsonValue* m = meta.root.find("mount"); m && m->type == JsonValue::Type::Object) {
+    options.mount = {units::degToRad(m->numberOr("roll_deg", 0.0)), units::degToRad(m->numberOr("pitch_deg", 0.0)),
+                     units::degToRad(m->numberOr("yaw_deg", 0.0))};
+  }
+  mountOptionsFrom(args, options);
   const double* lla = init.lla;
   const double* vel = init.vel;
   const double* rpy = init.rpy;
@@ -231,6 +246,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
           (options.strapdown.height_hold ? ", height hold" : ""),
       "settings.rest_capture_s = " + num(options.rest_capture_s) + " (detector thresholds and noise from the still start)",
       "settings.zupt_lookahead_s = " + num(options.zupt_lookahead_s),
+      mountHeaderLine(options.mount, options.aiding_options.estimate_mount),
       "settings.time_range_s = [" + num(from_s) + ", " + num(to_s) + "]",
       "initial.lat_deg,lon_deg,height_m = " + num(lla[0]) + ", " + num(lla[1]) + ", " + num(lla[2]),
       "initial.vel_n_m_s = " + num(vel[0]) + ", " + num(vel[1]) + ", " + num(vel[2]),
@@ -261,7 +277,8 @@ int runExport(const std::vector<std::string>& argv, Io io) {
           << ",\n  \"initial\": {\"lat_deg\": " << num(lla[0]) << ", \"lon_deg\": " << num(lla[1]) << ", \"height_m\": "
           << num(lla[2]) << ", \"vel_n_m_s\": [" << num(vel[0]) << ", " << num(vel[1]) << ", " << num(vel[2])
           << "], \"roll_deg\": " << num(rpy[0]) << ", \"pitch_deg\": " << num(rpy[1]) << ", \"yaw_deg\": " << num(rpy[2])
-          << "},\n  \"annotations\": []\n}\n";
+          << "},\n  \"mount\": " << mountJsonSection(options.mount, options.aiding_options.estimate_mount)
+          << ",\n  \"annotations\": []\n}\n";
       out.flush();
       if (!out) ok = false, error = *json + ": cannot write";
     }
@@ -338,6 +355,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   }
   io.out << "exported     " << rows << " rows of " << times.size() << " samples" << (csv_path ? " to " + *csv_path : "")
          << "\nannotations  " << meta.annotations.size() << "\n";
+  if (args.has("mount-rpy")) io.out << "mount        " << mountDescription(pipeline->mountEstimate()) << '\n';
 
   // Track and report outputs from the same rows.
   std::vector<ExportAnnotation> in_range;

@@ -9,6 +9,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/initial_state_options.hpp"
 #include "app/cli/input_options.hpp"
+#include "app/cli/mount_options.hpp"
 #include "core/io/nav_csv_writer.hpp"
 #include "core/io/reader_factory.hpp"
 #include "core/nav/units.hpp"
@@ -28,7 +29,7 @@ initial state as the first row):
 options:
   --init-lla LAT,LON,H start position: degrees, degrees, metres above the WGS-84 ellipsoid (required)
   --init-vel VN,VE,VD  start velocity in NED, m/s (default 0,0,0)
-  --init-rpy R,P,Y     start roll, pitch, yaw in degrees (default 0,0,0)
+  --init-rpy R,P,Y     start roll, pitch, yaw in degrees (default 0,0,0; the vehicle's with a mount)
   --output FILE        solution CSV ('-' for stdout); without it only the summary is printed
   --gravity MODEL      wgs84 (Somigliana with height term, default) or seed (the 2003 report's formula)
   --method NAME        exact (coning/sculling, default) or seed (first-order DCM update)
@@ -39,7 +40,7 @@ options:
   --imu PRESET         with aiding: noise figures of a simulator preset (imu300cc, adis16488, ideal);
                        default: measured from the first rest-capture-s seconds, which must be still
   --rest-capture-s S   length of the still start used for noise figures and thresholds (default 5)
-
+%MOUNT%
 With aiding the output adds the columns
   stationary,zupt,statistic,threshold,sigma_n_m,sigma_e_m,sigma_d_m,sigma_yaw_deg,corr_ne
   (corr_ne: correlation of the north and east errors, for the horizontal error ellipse)
@@ -53,6 +54,12 @@ examples:
 exit codes: 0 done, 1 unreadable input (or --on-error stop hit) or unwritable output, 2 usage error
 (missing or bad option, unknown format).
 )";
+
+std::string processHelp() {
+  std::string h = kHelp;
+  h.replace(h.find("%MOUNT%"), 7, kMountOptionHelp);
+  return h;
+}
 
 std::vector<double> aidedColumns(const PipelineOutput& o) {
   return {o.stationary ? 1.0 : 0.0,      o.zupt ? 1.0 : 0.0,       o.detection.statistic,
@@ -79,10 +86,10 @@ void printSummary(std::ostream& os, const NavState& start, const NavState& end, 
 int runProcess(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
                   withInputOptions({"init-lla", "init-vel", "init-rpy", "output", "gravity", "method", "aiding", "imu",
-                                    "rest-capture-s"}),
+                                    "rest-capture-s", "mount-rpy"}),
                   {"help", "height-hold", "smooth"});
   if (args.flag("help")) {
-    io.out << kHelp << '\n' << kInputOptionsHelp;
+    io.out << processHelp() << '\n' << kInputOptionsHelp;
     return kExitOk;
   }
   if (args.positional().size() != 1) throw UsageError("expected exactly one INPUT file");
@@ -104,6 +111,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   options.strapdown.height_hold = args.flag("height-hold");
   const bool smooth = aidingOptionsFrom(args, options);
   const bool aided = options.aiding != AidingMode::None;
+  mountOptionsFrom(args, options);
 
   const ReaderOptions ro = readerOptionsFrom(args);
   std::string error;
@@ -176,6 +184,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
                   smooth ? " (smoothed)" : "");
     io.out << buf;
   }
+  if (args.has("mount-rpy")) io.out << "mount        " << mountDescription(pipeline->mountEstimate()) << '\n';
   return kExitOk;
 }
 

@@ -43,6 +43,10 @@ options:
   --gravity MODEL      gravity the specific force is built with: wgs84 (default) or seed
   --vibration KIND     none (default) or cart: the rolling cart's wheel vibration while it moves
                        (0.5 m/s^2 and 2 deg/s RMS per m/s, 14-37 Hz; bounded motion the truth omits)
+  --mount-rpy R,P,Y    the IMU's roll, pitch, yaw on the vehicle, degrees (default 0,0,0); the truth
+                       stays the vehicle's (process with the same --mount-rpy, or auto)
+  --sensor-frame F     frd (default) or z-up: the unit reports x forward, y left, z up (a level unit
+                       reads +1 g on z; process with --axes x,-y,-z)
 
 examples:
   strapdown simulate --scenario seed_push --imu ideal --output push.txt --truth push_truth.csv
@@ -125,7 +129,7 @@ void printSummary(std::ostream& os, const sim::Scenario& s, const std::string& i
 int runSimulate(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
                   {"scenario", "imu", "rate", "seed", "format", "output", "truth", "init-lla", "lat", "lon",
-                   "height", "yaw", "laps", "duration", "gravity", "vibration"},
+                   "height", "yaw", "laps", "duration", "gravity", "vibration", "mount-rpy", "sensor-frame"},
                   {"help"});
   if (args.flag("help")) {
     io.out << helpText();
@@ -158,6 +162,17 @@ int runSimulate(const std::vector<std::string>& argv, Io io) {
     options.gravity = *m;
   }
 
+  if (args.has("mount-rpy")) {
+    const auto m = args.numberList("mount-rpy", 3);
+    for (double a : m) {
+      if (!(std::abs(a) <= 360.0)) throw UsageError("--mount-rpy: angles must be degrees within [-360, 360]");
+    }
+    options.mount = {units::degToRad(m[0]), units::degToRad(m[1]), units::degToRad(m[2])};
+  }
+  const std::string sensor_frame = args.value("sensor-frame").value_or("frd");
+  if (sensor_frame == "z-up") options.C_s_b = sim::zUpSensorFromBody();
+  else if (sensor_frame != "frd") throw UsageError("--sensor-frame: expected frd or z-up, got '" + sensor_frame + "'");
+
   sim::VibrationOptions vib;
   if (const auto v = args.value("vibration")) {
     if (*v == "cart") vib = sim::cartVibration();
@@ -184,6 +199,12 @@ int runSimulate(const std::vector<std::string>& argv, Io io) {
                 start.nav.height_m, units::radToDeg(e0.roll_rad), units::radToDeg(e0.pitch_rad),
                 units::radToDeg(e0.yaw_rad));
   wo.header_comments.emplace_back(line);
+  if (args.has("mount-rpy") || sensor_frame != "frd") {
+    std::snprintf(line, sizeof line, "imu mounted at rpy %.6g %.6g %.6g deg on the vehicle, sensor frame %s",
+                  units::radToDeg(options.mount.roll_rad), units::radToDeg(options.mount.pitch_rad),
+                  units::radToDeg(options.mount.yaw_rad), sensor_frame.c_str());
+    wo.header_comments.emplace_back(line);
+  }
 
   auto writer = openWriter(output, wo, error);
   if (!writer) {

@@ -41,10 +41,45 @@ const ErrorVector& headingHeld() {
 }
 
 namespace {
+// With the mount estimated the NHC must move heading: the operator gave the vehicle's heading, so the
+// IMU's heading error is the mount's yaw error (initMountPrior), and learning one is learning the
+// other. The cost is the velocity-heading path the hold closes (docs/aiding.md, Filter).
+const ErrorVector& mountHeadingFree() {
+  static const ErrorVector mask = [] {
+    ErrorVector m = headingHeld();
+    m(kAtt + 2) = 1.0;
+    return m;
+  }();
+  return mask;
+}
+
 void resetScalePrior(ErrorCovariance& P, double sigma) {
   P.middleRows<9>(kGyroScale).setZero();
   P.middleCols<9>(kGyroScale).setZero();
   P.block<9, 9>(kGyroScale, kGyroScale).diagonal().setConstant(sigma * sigma);
+}
+
+// F * X for the F of a record (rows of sensor states are zero), for any number of columns: the
+// 24x24 covariance and the 24x2 cross-covariance with the mount.
+template <int Cols>
+Eigen::Matrix<double, es::kStates, Cols> errorDynamics(const FilterRecord& r,
+                                                       const Eigen::Matrix<double, es::kStates, Cols>& X) {
+  Eigen::Matrix<double, es::kStates, Cols> y;
+  // The gyro error rate C_n_b (dbg + dK w_b): it turns the attitude, and the rotated-frame velocity
+  // error with it.
+  Eigen::Matrix<double, 3, Cols> gyro;
+  gyro.noalias() = r.C_n_b * X.template middleRows<3>(kGyroBias);
+  gyro.noalias() += r.scale_coupling * X.template middleRows<9>(kGyroScale);
+  const Eigen::Matrix<double, 3, Cols> earth_turn = r.w_in_cross * X.template middleRows<3>(kAtt);
+  y.template middleRows<3>(kPos) = X.template middleRows<3>(kVel);
+  y.template middleRows<3>(kPos).noalias() += r.r_cross * (earth_turn + gyro);
+  y.template middleRows<3>(kVel).noalias() = r.vel_att * X.template middleRows<3>(kAtt);
+  y.template middleRows<3>(kVel).noalias() += r.C_n_b * X.template middleRows<3>(kAccelBias);
+  y.template middleRows<3>(kVel).noalias() -= r.coriolis * X.template middleRows<3>(kVel);
+  y.template middleRows<3>(kVel).noalias() += r.v_cross * gyro;
+  y.template middleRows<3>(kAtt) = -earth_turn - gyro;
+  y.template bottomRows<es::kStates - kGyroBias>().setZero();
+  return y;
 }
 }  // namespace
 
@@ -59,6 +94,7 @@ ErrorStateFilter::ErrorStateFilter(const AidingOptions& options, const ImuNoise&
   sigma.segment<3>(kAccelBias).setConstant(init.accel_bias_m_s2);
   P_ = sigma.cwiseAbs2().asDiagonal();
   resetScalePrior(P_, noise_.gyro_scale_misalignment);
+  if (options_.estimate_mount) P_mm_ = Eigen::Matrix2d::Identity() * options_.mount_sigma_rad * options_.mount_sigma_rad;
   record_.P_post = P_;
   record_.vel_att.setZero();
   record_.v_cross.setZero();
@@ -78,6 +114,7 @@ void ErrorStateFilter::setBiases(const Eigen::Vector3d& gyro_rad_s, const Eigen:
 void ErrorStateFilter::setNoise(const ImuNoise& noise) {
   if (noise.gyro_scale_misalignment != noise_.gyro_scale_misalignment) {
     resetScalePrior(P_, noise.gyro_scale_misalignment);
+    P_xm_.middleRows<9>(kGyroScale).setZero();
   }
   noise_ = noise;
 }
@@ -89,22 +126,7 @@ void ErrorStateFilter::compensate(ImuSample& s) const {
 }
 
 ErrorCovariance applyErrorDynamics(const FilterRecord& r, const ErrorCovariance& X) {
-  ErrorCovariance y;
-  // The gyro error rate C_n_b (dbg + dK w_b): it turns the attitude, and the rotated-frame velocity
-  // error with it.
-  Eigen::Matrix<double, 3, es::kStates> gyro;
-  gyro.noalias() = r.C_n_b * X.middleRows<3>(kGyroBias);
-  gyro.noalias() += r.scale_coupling * X.middleRows<9>(kGyroScale);
-  const Eigen::Matrix<double, 3, es::kStates> earth_turn = r.w_in_cross * X.middleRows<3>(kAtt);
-  y.middleRows<3>(kPos) = X.middleRows<3>(kVel);
-  y.middleRows<3>(kPos).noalias() += r.r_cross * (earth_turn + gyro);
-  y.middleRows<3>(kVel).noalias() = r.vel_att * X.middleRows<3>(kAtt);
-  y.middleRows<3>(kVel).noalias() += r.C_n_b * X.middleRows<3>(kAccelBias);
-  y.middleRows<3>(kVel).noalias() -= r.coriolis * X.middleRows<3>(kVel);
-  y.middleRows<3>(kVel).noalias() += r.v_cross * gyro;
-  y.middleRows<3>(kAtt) = -earth_turn - gyro;
-  y.bottomRows<es::kStates - kGyroBias>().setZero();
-  return y;
+  return errorDynamics<es::kStates>(r, X);
 }
 
 ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance& P) {
@@ -199,9 +221,57 @@ void ErrorStateFilter::predict(const EpochEarth& earth) {
   record_.noise = noise_;
   record_.samples = acc_samples_;
   P_ = propagateCovariance(record_, P_);
+  // The mount is constant: its cross-covariance propagates as Phi P_xm, its own block not at all.
+  if (options_.estimate_mount) P_xm_ += dt * errorDynamics<2>(record_, P_xm_);
 }
 
-void ErrorStateFilter::scalarUpdate(const ErrorRow& h, double z, double r, const ErrorVector* gain_mask) {
+void ErrorStateFilter::initMountPrior(const Eigen::Matrix3d& C_n_v) {
+  if (!options_.estimate_mount) return;
+  const Eigen::Matrix<double, 3, 2> g = C_n_v.rightCols<2>();  // phi = C_n_v (0, mu_pitch, mu_yaw)
+  P_.block<3, 3>(kAtt, kAtt) += g * P_mm_ * g.transpose();
+  P_xm_.middleRows<3>(kAtt) = g * P_mm_;
+  vehicle_yaw_row_ = C_n_v.row(2).tail<2>();
+  record_.P_post = P_;
+}
+
+double ErrorStateFilter::vehicleYawVariance() const {
+  if (!options_.estimate_mount) return P_(kAtt + 2, kAtt + 2);
+  // C_n_v = C_n_b C_b_v of the estimate; phi_v,z = phi_z - g mu with g the z row of C_n_v's y and z columns.
+  const Eigen::RowVector2d& g = vehicle_yaw_row_;
+  return P_(kAtt + 2, kAtt + 2) - 2.0 * g.dot(P_xm_.row(kAtt + 2)) + g * P_mm_ * g.transpose();
+}
+
+Eigen::Vector2d ErrorStateFilter::mountSigma_rad() const {
+  if (!options_.estimate_mount) return Eigen::Vector2d::Constant(std::nan(""));
+  return P_mm_.diagonal().cwiseMax(0.0).cwiseSqrt();
+}
+
+void ErrorStateFilter::augmentedUpdate(const ErrorRow& h, const Eigen::Vector2d& h_mount, double z, double r,
+                                       const ErrorVector* gain_mask) {
+  // The scalar update of the 26-state filter written in blocks: x (24), m (2).
+  const ErrorVector pht_x = P_ * h.transpose() + P_xm_ * h_mount;
+  const Eigen::Vector2d pht_m = P_xm_.transpose() * h.transpose() + P_mm_ * h_mount;
+  const double s = h.dot(pht_x) + h_mount.dot(pht_m) + r;
+  if (!(s > 0.0)) return;
+  ErrorVector k_x = pht_x / s;
+  if (gain_mask) k_x = k_x.cwiseProduct(*gain_mask);
+  const Eigen::Vector2d k_m = pht_m / s;
+  // Joseph form for a rank-one update (exact for the optimal gain too): P -= k pht^T + pht k^T - s k k^T.
+  P_.noalias() -= k_x * pht_x.transpose();
+  P_.noalias() -= pht_x * k_x.transpose();
+  P_.noalias() += (s * k_x) * k_x.transpose();
+  P_xm_.noalias() -= k_x * pht_m.transpose();
+  P_xm_.noalias() -= pht_x * k_m.transpose();
+  P_xm_.noalias() += (s * k_x) * k_m.transpose();
+  P_mm_ -= k_m * pht_m.transpose() + pht_m * k_m.transpose() - (s * k_m) * k_m.transpose();
+  const double innovation = z - h.dot(dx_) - h_mount.dot(dm_);
+  dx_ += k_x * innovation;
+  dm_ += k_m * innovation;
+}
+
+void ErrorStateFilter::scalarUpdate(const ErrorRow& h, double z, double r, const ErrorVector* gain_mask,
+                                    const Eigen::Vector2d& h_mount) {
+  if (options_.estimate_mount) return augmentedUpdate(h, h_mount, z, r, gain_mask);
   const ErrorVector pht = P_ * h.transpose();
   const double s = h.dot(pht) + r;
   if (!(s > 0.0)) return;
@@ -221,6 +291,8 @@ void ErrorStateFilter::scalarUpdate(const ErrorRow& h, double z, double r, const
 
 void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
   dx_.setZero();
+  dm_.setZero();
+  if (options_.estimate_mount) vehicle_yaw_row_ = (nav.C_n_b * C_v_b_.transpose()).row(2).tail<2>();
   bool measured = false;
   bool stationary = acc_all_zupt_;
   const double onset = options_.zupt_onset_sigma_m_s;
@@ -255,16 +327,20 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
     measured = true;
   }
   if (!stationary && options_.nhc) {
-    // v_b = C_b_n v_n; its lateral (y) and vertical (z) parts vanish for a wheeled cart. The estimate's
+    // v_v = C_v_b C_b_n v_n: the constraint holds in the vehicle frame (the IMU may sit turned on it);
+    // its lateral (y) and vertical (z) parts vanish for a wheeled cart. The estimate's
     // v_b_est = C_b_n_est v_est = C_b_n_true (I + [phi x]) (e_v + (I - [phi x]) v_true) = v_b_true +
-    // C_b_n e_v to first order: no attitude term in the rotated-frame velocity error.
-    const Eigen::Matrix3d c_b_n = nav.C_n_b.transpose();
-    const Eigen::Vector3d v_b = c_b_n * nav.vel_n_m_s;
+    // C_b_n e_v to first order: no attitude term in the rotated-frame velocity error. With the mount
+    // error mu, v_v_est = (I - [mu x]) C_v_b (v_b_true + C_b_n e_v) = v_v_true + [v_v x] mu + C_v_n e_v.
+    const Eigen::Matrix3d c_v_n = C_v_b_ * nav.C_n_b.transpose();
+    const Eigen::Vector3d v_v = c_v_n * nav.vel_n_m_s;
+    const Eigen::Matrix3d v_v_cross = skew(v_v);
     const double r = options_.nhc_sigma_m_s * options_.nhc_sigma_m_s;
     for (int i = 1; i < 3; ++i) {
       ErrorRow h = ErrorRow::Zero();
-      h.segment<3>(kVel) = c_b_n.row(i);
-      scalarUpdate(h, v_b(i), r, &headingHeld());
+      h.segment<3>(kVel) = c_v_n.row(i);
+      scalarUpdate(h, v_v(i), r, options_.estimate_mount ? &mountHeadingFree() : &headingHeld(),
+                   v_v_cross.row(i).tail<2>().transpose());
     }
     measured = true;
   }
@@ -309,6 +385,8 @@ void ErrorStateFilter::inject(NavState& nav, const EpochEarth& earth) {
   gyro_bias_ += dx_.segment<3>(kGyroBias);
   accel_bias_ += dx_.segment<3>(kAccelBias);
   gyro_scale_ += Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(dx_.data() + kGyroScale);
+  // C_v_b_true = (I + [mu x]) C_v_b_est.
+  if (options_.estimate_mount) C_v_b_ = dcmFromRotationVector(Eigen::Vector3d(0.0, dm_(0), dm_(1))) * C_v_b_;
 }
 
 Eigen::Vector3d positionFromOrigin(const NavState& nav, const Geodetic& origin, const EpochEarth& earth) {

@@ -80,6 +80,12 @@ struct AidingOptions {
   // (a detector false alarm mid-push) is rejected instead of wrecking attitude and biases.
   double zupt_gate_chi2 = 21.1;  // chi2(3) 99.99 %
   double covariance_interval_s = 0.02;  // 0: every sample
+  // The IMU's pitch and yaw on the vehicle as two more error states (`--mount-rpy auto`), observed
+  // through the NHC: a yaw offset puts V dpsi into the lateral velocity the constraint sees, a pitch
+  // offset V dtheta into the vertical. Roll on the vehicle is not observable that way and stays as
+  // given. Prior 1-sigma: real units sit a few degrees off (one car: 6.7 deg yaw, 3 deg pitch).
+  bool estimate_mount = false;
+  double mount_sigma_rad = 0.1745;  // 10 deg
 };
 
 // 1-sigma of the initial errors.
@@ -141,6 +147,20 @@ class ErrorStateFilter {
 
   const FilterRecord& lastRecord() const { return record_; }
 
+  // The IMU's attitude on the vehicle, C_v_b (vehicle FRD <- IMU body): the frame the NHC acts in.
+  // Identity for an aligned unit. With AidingOptions::estimate_mount it is corrected by the NHC.
+  void setMount(const Eigen::Matrix3d& C_v_b) { C_v_b_ = C_v_b; }
+  const Eigen::Matrix3d& mount() const { return C_v_b_; }
+  // With estimate_mount: the start's attitude error as the mount prior makes it. The operator gives the
+  // vehicle's attitude (C_n_v); the IMU's is C_n_v C_v_b, so an error mu in the mount is an IMU
+  // attitude error phi = C_n_v mu, fully correlated with mu. Call once, before the first step.
+  void initMountPrior(const Eigen::Matrix3d& C_n_v);
+  // Variance of the vehicle's heading error, phi_v = phi - C_n_v mu (phi_z alone without estimation).
+  double vehicleYawVariance() const;
+  // 1-sigma of the mount's pitch and yaw errors [rad] (small rotations about the vehicle's y and z);
+  // NaN when the mount is not estimated.
+  Eigen::Vector2d mountSigma_rad() const;
+
   // Covariances of the still-sensor residuals r_f = f + C_b_n g_n and r_w = w - C_b_n w_ie for a
   // sample of interval dt (white noise N^2/dt plus the filter's tilt/bias uncertainty).
   Eigen::Matrix3d stillAccelResidualCov(const NavState& nav, double gravity_m_s2, double dt_s) const;
@@ -152,7 +172,11 @@ class ErrorStateFilter {
   void predict(const EpochEarth& earth);
   void measure(NavState& nav, const EpochEarth& earth);
   // gain_mask: 0 for states this measurement must not correct (their gain is zeroed).
-  void scalarUpdate(const ErrorRow& h, double z, double r, const ErrorVector* gain_mask = nullptr);
+  void scalarUpdate(const ErrorRow& h, double z, double r, const ErrorVector* gain_mask = nullptr,
+                    const Eigen::Vector2d& h_mount = Eigen::Vector2d::Zero());
+  // The same over the 24 states and the two mount states (estimate_mount only).
+  void augmentedUpdate(const ErrorRow& h, const Eigen::Vector2d& h_mount, double z, double r,
+                       const ErrorVector* gain_mask);
   void inject(NavState& nav, const EpochEarth& earth);
 
   AidingOptions options_;
@@ -168,6 +192,15 @@ class ErrorStateFilter {
   bool corrected_ = false;
   std::uint64_t rejected_zupts_ = 0;
   double stop_time_s_ = 0.0;  // time since the current run of ZUPT epochs began
+
+  // Mount: C_v_b and, when estimated, the error mu = (pitch, yaw) about the vehicle's y and z axes
+  // (C_v_b_est = (I - [mu x]) C_v_b_true, estimate minus truth like phi). Kept beside the 24x24 P as
+  // its cross-covariance and own block, so the default path pays nothing for it. mu is constant.
+  Eigen::Matrix3d C_v_b_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix<double, es::kStates, 2> P_xm_ = Eigen::Matrix<double, es::kStates, 2>::Zero();
+  Eigen::Matrix2d P_mm_ = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d dm_ = Eigen::Vector2d::Zero();
+  Eigen::RowVector2d vehicle_yaw_row_ = Eigen::RowVector2d::Zero();  // z row of C_n_v's y, z columns
 
   // The epoch being accumulated.
   double acc_dt_s_ = 0.0;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <type_traits>
 
+#include "core/io/mount_header.hpp"
 #include "core/live/pipeline_feed.hpp"
 #include "core/live/replay_source.hpp"
 #include "core/live/run_recorder.hpp"
@@ -88,6 +89,8 @@ void LiveWorker::startSession(std::uint64_t job, const SessionRequest& request) 
     meta.init_roll_deg = units::radToDeg(e.roll_rad);
     meta.init_pitch_deg = units::radToDeg(e.pitch_rad);
     meta.init_yaw_deg = units::radToDeg(e.yaw_rad);
+    meta.sections.emplace_back("mount", mountJsonSection(request.pipeline.mount,
+                                                         request.pipeline.aiding_options.estimate_mount));
     if (request.kind == SessionRequest::Kind::Serial) {
       meta.source = "serial";
       meta.device_port = request.serial.port.toStdString();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/nav/earth.hpp"
+#include "core/nav/rotation.hpp"
 
 namespace sd {
 
@@ -28,17 +29,33 @@ DetectorOptions secondOpinionOptions(DetectorOptions o) {
 // The aiding mode decides which measurements the filter uses.
 PipelineOptions normalized(PipelineOptions o) {
   o.aiding_options.nhc = o.aiding == AidingMode::ZuptNhc;
+  // Only the NHC observes the mount.
+  o.aiding_options.estimate_mount = o.aiding_options.estimate_mount && o.aiding_options.nhc;
   return o;
+}
+
+bool isAligned(const EulerAngles& e) { return e.roll_rad == 0.0 && e.pitch_rad == 0.0 && e.yaw_rad == 0.0; }
+
+// The mechanization runs in the IMU's frame: its start attitude is C_n_b = C_n_v C_v_b.
+NavState imuInitial(const PipelineOptions& o) {
+  NavState nav = o.initial;
+  if (isAligned(o.mount)) return nav;
+  nav.q_n_b = (o.initial.q_n_b * quatFromEuler(o.mount)).normalized();
+  nav.C_n_b = nav.q_n_b.toRotationMatrix();
+  return nav;
 }
 }  // namespace
 
 Pipeline::Pipeline(const PipelineOptions& options)
     : options_(normalized(options)),
-      strapdown_(options_.strapdown, options_.initial),
+      strapdown_(options_.strapdown, imuInitial(options_)),
       filter_(options_.aiding_options, provisionalNoise(options_), options_.initial_sigma, options_.initial.position(),
               holdHeight(options_)),
       residual_(options_.residual) {
   start_time_s_ = options_.initial.time_s;
+  mounted_ = !isAligned(options_.mount) || options_.aiding_options.estimate_mount;
+  filter_.setMount(dcmFromEuler(options_.mount));
+  filter_.initMountPrior(options_.initial.C_n_b);
   const bool need_rest = options_.detector_from_rest || (options_.aiding != AidingMode::None && !options_.noise);
   if (!need_rest) {
     rest_done_ = true;
@@ -49,7 +66,7 @@ Pipeline::Pipeline(const PipelineOptions& options)
     smoother_.emplace();
   }
   if (options_.aiding != AidingMode::None) lookahead_s_ = std::max(0.0, options_.zupt_lookahead_s);
-  out_.nav = strapdown_.state();
+  out_.nav = vehicleNav(strapdown_.state());
   out_.gyro_bias_rad_s = options_.gyro_bias_rad_s;
   out_.accel_bias_m_s2 = options_.accel_bias_m_s2;
   if (options_.aiding != AidingMode::None) fillSigmas();
@@ -81,7 +98,28 @@ void Pipeline::fillSigmas() {
   const PositionUncertainty u = positionUncertainty(posAttBlock(p), filter_.lastRecord().r_n_m);
   out_.sigma_pos_ned_m = u.sigma_ned_m;
   out_.corr_ne = correlation(u.cov_ne_m2, out_.sigma_pos_ned_m.x(), out_.sigma_pos_ned_m.y());
-  out_.sigma_yaw_rad = std::sqrt(std::max(p(8, 8), 0.0));
+  out_.sigma_yaw_rad = std::sqrt(std::max(filter_.vehicleYawVariance(), 0.0));
+}
+
+NavState Pipeline::vehicleNav(const NavState& imu) const {
+  NavState v = imu;
+  if (!mounted_) return v;
+  const Eigen::Matrix3d& c_v_b = filter_.mount();
+  v.C_n_b = imu.C_n_b * c_v_b.transpose();
+  v.q_n_b = Eigen::Quaterniond(v.C_n_b).normalized();
+  return v;
+}
+
+MountEstimate Pipeline::mountEstimate() const {
+  MountEstimate m;
+  m.rpy = eulerFromDcm(filter_.mount());
+  m.estimated = options_.aiding_options.estimate_mount;
+  if (m.estimated) {
+    const Eigen::Vector2d sigma = filter_.mountSigma_rad();
+    m.sigma_pitch_rad = sigma(0);
+    m.sigma_yaw_rad = sigma(1);
+  }
+  return m;
 }
 
 ImuSample Pipeline::calibrated(const ImuSample& raw, bool with_filter) const {
@@ -153,7 +191,7 @@ void Pipeline::process(const Pending& p, bool zupt) {
     fillSigmas();
     if (smoother_) smoother_->add(filter_.lastRecord());
   }
-  out_.nav = strapdown_.state();
+  out_.nav = mounted_ ? vehicleNav(strapdown_.state()) : strapdown_.state();
   out_.detection = p.detection;
   out_.stationary = p.stationary;
   out_.zupt = zupt && options_.aiding != AidingMode::None;

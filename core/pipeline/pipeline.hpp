@@ -35,7 +35,14 @@ enum class AidingMode { None, Zupt, ZuptNhc };
 
 struct PipelineOptions {
   StrapdownOptions strapdown;
-  NavState initial;  // time, position, velocity and attitude at the start
+  NavState initial;  // time, position, velocity and attitude (the vehicle's, see mount) at the start
+
+  // The IMU body frame's attitude on the vehicle (both FRD): C_v_b = dcmFromEuler(mount), vehicle <-
+  // IMU. With a mount, `initial` and every output's attitude are the vehicle's, and the NHC acts in
+  // the vehicle frame; mechanization, detection and the sensor errors stay in the IMU's own frame.
+  // aiding_options.estimate_mount (zupt+nhc only) estimates its pitch and yaw from the drive, starting
+  // from this value (mountEstimate()).
+  EulerAngles mount;
 
   // Calibration applied to every sample before anything else (e.g. a captured bias window).
   Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();
@@ -69,6 +76,14 @@ struct PipelineOptions {
   double zupt_lookahead_s = 0.5;      // with aiding only
 };
 
+// The mount in use: as given, or the filter's estimate so far with its 1-sigma (NaN when not estimated).
+struct MountEstimate {
+  EulerAngles rpy;  // the IMU's attitude on the vehicle
+  bool estimated = false;
+  double sigma_pitch_rad = std::nan("");
+  double sigma_yaw_rad = std::nan("");
+};
+
 struct PipelineOutput {
   NavState nav;
   DetectorOutput detection;
@@ -99,6 +114,7 @@ class Pipeline {
   bool restCaptured() const { return rest_done_; }
   const ImuNoise& noise() const { return filter_.noise(); }
   const ErrorStateFilter& filter() const { return filter_; }
+  MountEstimate mountEstimate() const;
 
   // RTS smoothing of a recorded run (needs record_for_smoothing): `outputs` holds every output of this
   // pipeline in order, the initial one first (current() right after construction). Corrects them in
@@ -118,10 +134,13 @@ class Pipeline {
   void drain(bool all);
   void finishRest();
   void fillSigmas();
+  // The IMU's navigation state as the vehicle's (attitude C_n_v = C_n_b C_b_v); a copy when aligned.
+  NavState vehicleNav(const NavState& imu) const;
 
   PipelineOptions options_;
   Strapdown strapdown_;
   ErrorStateFilter filter_;
+  bool mounted_ = false;  // a mount other than identity, or estimated
   bool useResidual() const { return options_.residual_detector && options_.aiding != AidingMode::None; }
 
   std::optional<StationaryDetector> detector_;

@@ -24,6 +24,8 @@ TruthSample truthAt(const Trajectory& trajectory, double t_s) {
 Simulator::Simulator(const Scenario& scenario, const ImuErrorModel& errors, std::uint64_t seed,
                      const SimOptions& options)
     : scenario_(scenario), options_(options), errors_(errors, seed) {
+  C_s_v_ = options_.C_s_b * dcmFromEuler(options_.mount).transpose();
+  turned_ = !C_s_v_.isIdentity(0.0);
   if (scenario_.trajectory && options_.rate_hz > 0.0 && std::isfinite(options_.rate_hz)) {
     // The 1e-9 guards against duration * rate landing a rounding error below an integer.
     count_ =
@@ -46,6 +48,11 @@ bool Simulator::next(SimSample& out) {
   out.imu.dt_s = t1 - t0;
   out.imu.dtheta_rad = inc.dtheta_rad;
   out.imu.dvel_m_s = inc.dvel_m_s;
+  if (turned_) {
+    // The unit's own axes; its errors (applied next) are its own too.
+    out.imu.dtheta_rad = C_s_v_ * inc.dtheta_rad;
+    out.imu.dvel_m_s = C_s_v_ * inc.dvel_m_s;
+  }
   errors_.apply(out.imu);
   out.truth = truthAt(*scenario_.trajectory, t1);
   out.truth.gyro_bias_rad_s = errors_.gyroBias_rad_s();

@@ -11,6 +11,7 @@
 #include "core/nav/gravity.hpp"
 #include "core/nav/imu_sample.hpp"
 #include "core/nav/nav_state.hpp"
+#include "core/nav/rotation.hpp"
 #include "core/sim/error_model.hpp"
 #include "core/sim/scenarios.hpp"
 
@@ -32,7 +33,16 @@ struct SimSample {
 struct SimOptions {
   double rate_hz = 207.0;
   GravityModel gravity = GravityModel::Wgs84Somigliana;  // the model the specific force is built with
+  // How the IMU sits: the trajectory (and the truth) is the vehicle's. The IMU body frame has the
+  // attitude `mount` on the vehicle (C_v_b, both FRD), and the unit reports in its own sensor frame,
+  // sensor <- body `C_s_b`: identity for a forward-right-down unit, diag(1, -1, -1) for a z-up one
+  // (a level unit then reads +g on z). A constant rotation of exact increments is exact.
+  EulerAngles mount;
+  Eigen::Matrix3d C_s_b = Eigen::Matrix3d::Identity();
 };
+
+// The sensor frame of most modern units: x forward, y left, z up (180 deg about x from FRD).
+inline Eigen::Matrix3d zUpSensorFromBody() { return Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal(); }
 
 class Simulator {
  public:
@@ -51,6 +61,8 @@ class Simulator {
   ImuErrorProcess errors_;
   std::uint64_t count_ = 0;
   std::uint64_t k_ = 0;
+  Eigen::Matrix3d C_s_v_ = Eigen::Matrix3d::Identity();  // sensor <- vehicle
+  bool turned_ = false;                                  // C_s_v_ is not the identity
 };
 
 // Truth of a trajectory point as the engine's state type.

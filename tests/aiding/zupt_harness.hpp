@@ -51,6 +51,7 @@ struct ZuptRun {
   ErrorCovariance final_P;  // the filter's covariance at the end of the run
   Eigen::Vector3d final_r_n_m = Eigen::Vector3d::Zero();  // and its position from the origin (dr = e_r + [r x] phi)
   double drawn_gyro_scale_z = 0.0;  // the Monte-Carlo z scale factor of the truth (monte_carlo only)
+  MountEstimate mount;              // the pipeline's mount at the end (estimated with estimate_mount)
 };
 
 struct ZuptConfig {
@@ -77,6 +78,14 @@ struct ZuptConfig {
   std::optional<double> nhc_sigma;
   std::optional<double> yaw_sigma_rad;
   std::function<void(sim::ImuErrorModel&)> edit_model;  // applied to the preset before the draws
+  // How the simulated unit sits (issue 20 item 6) and what the pipeline is told about it: the unit's
+  // attitude on the vehicle and its sensor frame; the sensor -> body map the harness applies before
+  // the pipeline (what --axes does), and the mount the pipeline is given or estimates.
+  EulerAngles sim_mount;
+  Eigen::Matrix3d sim_C_s_b = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d axes_C_b_s = Eigen::Matrix3d::Identity();
+  EulerAngles mount;
+  bool estimate_mount = false;
 };
 
 // The Monte-Carlo draws of one seed (ZuptConfig::monte_carlo): the truth's gyro scale factors and
@@ -142,13 +151,18 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
     const double scale_sigma = po.noise.value_or(ImuNoise{}).gyro_scale_misalignment;
     initial_error = drawMonteCarloTruth(c.seed, scale_sigma, po.initial_sigma, *model);
   }
-  sim::Simulator simulator(*scenario, *model, c.seed);
+  sim::SimOptions sim_options;
+  sim_options.mount = c.sim_mount;
+  sim_options.C_s_b = c.sim_C_s_b;
+  sim::Simulator simulator(*scenario, *model, c.seed, sim_options);
   po.initial = withInitialError(simulator.initialTruth().nav, initial_error);
   po.aiding = c.aiding;
   po.aiding_options.covariance_interval_s = c.covariance_interval_s;
   po.aiding_options.zupt_sigma_m_s = c.zupt_sigma;
   po.aiding_options.zupt_onset_sigma_m_s = c.zupt_onset_sigma;
   po.record_for_smoothing = c.smooth;
+  po.mount = c.mount;
+  po.aiding_options.estimate_mount = c.estimate_mount;
   po.detector.kind = c.detector;
   po.statistical_second_opinion = c.second_opinion;
   po.second_opinion_hold_s = c.second_opinion_hold_s;
@@ -167,6 +181,10 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   sim::SimSample s;
   while (simulator.next(s)) {
     vibration.apply(s.imu, s.truth.nav.vel_n_m_s.norm());
+    if (!c.axes_C_b_s.isIdentity(0.0)) {
+      s.imu.dtheta_rad = c.axes_C_b_s * s.imu.dtheta_rad;
+      s.imu.dvel_m_s = c.axes_C_b_s * s.imu.dvel_m_s;
+    }
     for (const auto& o : pipeline.push(s.imu)) outputs.push_back(o);
     truths.push_back(s.truth);
   }
@@ -194,6 +212,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   r.final_P = pipeline.filter().covariance();
   r.final_r_n_m = pipeline.filter().lastRecord().r_n_m;
   r.drawn_gyro_scale_z = model->gyro.scale_factor(2);
+  r.mount = pipeline.mountEstimate();
   double nees_sum = 0.0;
   double moving = 0, still = 0, creeping = 0;
   for (std::size_t k = 0; k < outputs.size(); ++k) {

@@ -1,0 +1,70 @@
+// The mount in the pipeline: with an ideal unit turned on the vehicle (and reporting in a z-up sensor
+// frame, mapped back by the axes rotation), the solution's attitude is the vehicle's, exactly.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/nav/rotation.hpp"
+#include "core/nav/units.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "core/sim/presets.hpp"
+#include "core/sim/scenarios.hpp"
+#include "core/sim/simulate.hpp"
+
+using namespace sd;
+
+namespace {
+struct Worst {
+  double attitude_rad = 0.0;  // largest rotation between solution and truth
+  double position_m = 0.0;
+};
+
+// Pure INS on the mixed scenario (pushes, arcs, a ramp, tilts, a pitch loop) with an ideal unit.
+Worst run(const EulerAngles& sim_mount, const Eigen::Matrix3d& C_s_b, const EulerAngles& told) {
+  std::string error;
+  const auto scenario = sim::makeScenario("mixed", {}, error);
+  sim::SimOptions so;
+  so.mount = sim_mount;
+  so.C_s_b = C_s_b;
+  sim::Simulator simulator(*scenario, *sim::imuPreset("ideal"), 1, so);
+  PipelineOptions po;
+  po.initial = simulator.initialTruth().nav;
+  po.mount = told;
+  po.detector_from_rest = false;
+  Pipeline pipeline(po);
+  Worst w;
+  sim::SimSample s;
+  std::vector<sim::TruthSample> truth;
+  auto score = [&](const PipelineOutput& o, const sim::TruthSample& t) {
+    w.attitude_rad = std::max(w.attitude_rad, rotationVectorFromDcm(o.nav.C_n_b * t.nav.C_n_b.transpose()).norm());
+    w.position_m = std::max(w.position_m, nedFromGeodetic(o.nav.position(), t.nav.position()).norm());
+  };
+  score(pipeline.current(), simulator.initialTruth());
+  std::size_t k = 0;
+  while (simulator.next(s)) {
+    s.imu.dtheta_rad = C_s_b.transpose() * s.imu.dtheta_rad;  // the axes map, sensor -> body
+    s.imu.dvel_m_s = C_s_b.transpose() * s.imu.dvel_m_s;
+    truth.push_back(s.truth);
+    for (const auto& o : pipeline.push(s.imu)) score(o, truth[k++]);
+  }
+  for (const auto& o : pipeline.finish()) score(o, truth[k++]);
+  return w;
+}
+}  // namespace
+
+TEST(PipelineMount, AttitudeOutIsTheVehiclesExactly) {
+  const EulerAngles mount{units::degToRad(10.0), units::degToRad(2.0), units::degToRad(5.0)};
+  const Worst aligned = run({}, Eigen::Matrix3d::Identity(), {});
+  const Worst mounted = run(mount, sim::zUpSensorFromBody(), mount);
+  std::printf("ideal unit, mixed scenario, pure INS: worst attitude %.2e / %.2e rad, position %.2e / %.2e m "
+              "(aligned / mounted 10,2,5 on a z-up sensor)\n",
+              aligned.attitude_rad, mounted.attitude_rad, aligned.position_m, mounted.position_m);
+  // The mount is a constant rotation applied exactly on both sides: what is left is the engine's own
+  // error on this trajectory (and double rounding), the same as the aligned unit's.
+  EXPECT_LT(mounted.attitude_rad, aligned.attitude_rad + 1e-9);
+  EXPECT_LT(mounted.position_m, aligned.position_m + 1e-4);
+  // Told nothing, the solution is the IMU's attitude, off by the mount's 11 deg.
+  const Worst untold = run(mount, Eigen::Matrix3d::Identity(), {});
+  EXPECT_GT(untold.attitude_rad, units::degToRad(10.0));
+}
