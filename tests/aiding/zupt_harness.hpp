@@ -52,6 +52,7 @@ struct ZuptRun {
   Eigen::Vector3d final_r_n_m = Eigen::Vector3d::Zero();  // and its position from the origin (dr = e_r + [r x] phi)
   double drawn_gyro_scale_z = 0.0;  // the Monte-Carlo z scale factor of the truth (monte_carlo only)
   MountEstimate mount;              // the pipeline's mount at the end (estimated with estimate_mount)
+  Eigen::Matrix3d accel_misalignment = Eigen::Matrix3d::Zero();  // the simulated unit's (sensor axes)
 };
 
 struct ZuptConfig {
@@ -213,6 +214,7 @@ inline ZuptRun runZupt(const ZuptConfig& c) {
   r.final_r_n_m = pipeline.filter().lastRecord().r_n_m;
   r.drawn_gyro_scale_z = model->gyro.scale_factor(2);
   r.mount = pipeline.mountEstimate();
+  r.accel_misalignment = model->accel.misalignment;
   double nees_sum = 0.0;
   double moving = 0, still = 0, creeping = 0;
   for (std::size_t k = 0; k < outputs.size(); ++k) {
