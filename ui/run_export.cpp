@@ -8,6 +8,7 @@
 #include <deque>
 
 #include "core/io/export_run.hpp"
+#include "core/io/mount_header.hpp"
 #include "core/nav/rotation.hpp"
 #include "core/nav/units.hpp"
 #include "report/pdf_report.hpp"
@@ -113,6 +114,7 @@ RunExportResult exportRun(const RunExportRequest& r) {
           num(units::radToDeg(options.initial.lon_rad)) + ", " + num(options.initial.height_m),
       "initial.roll_deg,pitch_deg,yaw_deg = " + num(units::radToDeg(e.roll_rad)) + ", " +
           num(units::radToDeg(e.pitch_rad)) + ", " + num(units::radToDeg(e.yaw_rad)),
+      mountHeaderLine(options.mount, options.aiding_options.estimate_mount),
       "calibration.gyro_bias_rad_s = " + num(options.gyro_bias_rad_s.x()) + ", " + num(options.gyro_bias_rad_s.y()) +
           ", " + num(options.gyro_bias_rad_s.z()),
       "calibration.accel_bias_m_s2 = " + num(options.accel_bias_m_s2.x()) + ", " + num(options.accel_bias_m_s2.y()) +

@@ -1,5 +1,6 @@
 #include "ui/settings_panel.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QDoubleValidator>
@@ -71,6 +72,21 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   align_status_->setObjectName(QStringLiteral("AlignStatus"));
   align_status_->setWordWrap(true);
   att->addRow(align_status_);
+
+  auto* mount = group(QStringLiteral("IMU on the vehicle"));
+  mount_roll_ = addField(QStringLiteral("mount_roll"), -180.0, 180.0, 6, QStringLiteral("0"));
+  mount_pitch_ = addField(QStringLiteral("mount_pitch"), -90.0, 90.0, 6, QStringLiteral("0"));
+  mount_yaw_ = addField(QStringLiteral("mount_yaw"), -360.0, 360.0, 6, QStringLiteral("0"));
+  for (QLineEdit* e : {mount_roll_, mount_pitch_, mount_yaw_})
+    e->setToolTip(QStringLiteral("the IMU's attitude on the vehicle: the initial attitude and every attitude "
+                                 "shown are the vehicle's, and the no-side-slip constraint acts in its frame"));
+  mount->addRow(QStringLiteral("roll / pitch / yaw [deg]"), [&] {
+    auto* row = new QHBoxLayout;
+    for (QLineEdit* e : {mount_roll_, mount_pitch_, mount_yaw_}) row->addWidget(e);
+    return row;
+  }());
+  estimate_mount_ = new QCheckBox(QStringLiteral("estimate pitch and yaw from the drive (ZUPT + NHC)"), this);
+  mount->addRow(estimate_mount_);
 
   auto* aid = group(QStringLiteral("Aiding"));
   aiding_ = new QComboBox(this);
@@ -147,6 +163,7 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   layout->addStretch(1);
 
   connect(aiding_, &QComboBox::currentIndexChanged, this, &SettingsPanel::onEdited);
+  connect(estimate_mount_, &QCheckBox::toggled, this, &SettingsPanel::onEdited);
   connect(kind_, &QComboBox::currentIndexChanged, this, &SettingsPanel::onEdited);
   connect(window_, &QSpinBox::valueChanged, this, &SettingsPanel::onEdited);
   connect(residual_window_, &QSpinBox::valueChanged, this, &SettingsPanel::onEdited);
@@ -164,6 +181,8 @@ QString SettingsPanel::invalidReason() const {
       {height_, "height must be within [-1000, 20000] m"}, {roll_, "roll must be within [-180, 180] deg"},
       {pitch_, "pitch must be within [-90, 90] deg"},     {yaw_, "yaw must be within [-360, 360] deg"},
       {false_alarm_, "false alarm must be within [1e-9, 0.5]"},
+      {mount_roll_, "mount roll must be within [-180, 180] deg"}, {mount_pitch_, "mount pitch must be within [-90, 90] deg"},
+      {mount_yaw_, "mount yaw must be within [-360, 360] deg"},
       {var_[0], "gyro x variance threshold must be positive"}, {var_[1], "gyro y variance threshold must be positive"},
       {var_[2], "gyro z variance threshold must be positive"}, {var_[3], "accel x variance threshold must be positive"},
       {var_[4], "accel y variance threshold must be positive"}, {var_[5], "accel z variance threshold must be positive"}};
@@ -177,6 +196,7 @@ void SettingsPanel::onEdited() {
     e->setStyleSheet(valid(e) ? QString() : QStringLiteral("QLineEdit { border: 2px solid #d04040; }"));
   const bool aided = aiding_->currentData().toInt() != static_cast<int>(AidingMode::None);
   residual_window_->setEnabled(aided);
+  estimate_mount_->setEnabled(aiding_->currentData().toInt() == static_cast<int>(AidingMode::ZuptNhc));
   false_alarm_->setEnabled(aided);
   // Fixed thresholds are the variance detector's (Seed has the report's, GLRT its noise sigmas).
   const bool variance = kind_->currentData().toInt() == static_cast<int>(DetectorKind::Variance);
@@ -196,6 +216,9 @@ std::optional<PipelineOptions> SettingsPanel::options() const {
   o.initial.setAttitude({units::degToRad(number(roll_)), units::degToRad(number(pitch_)),
                          units::degToRad(number(yaw_))});
   o.aiding = static_cast<AidingMode>(aiding_->currentData().toInt());
+  o.mount = {units::degToRad(number(mount_roll_)), units::degToRad(number(mount_pitch_)),
+             units::degToRad(number(mount_yaw_))};
+  o.aiding_options.estimate_mount = estimate_mount_->isEnabled() && estimate_mount_->isChecked();
   o.detector.kind = static_cast<DetectorKind>(kind_->currentData().toInt());
   o.detector.window = window_->value();
   o.detector.multiplier = multiplier_->value();
@@ -227,12 +250,19 @@ void SettingsPanel::setInitialAttitude(double roll_deg, double pitch_deg, double
   yaw_->setText(text(yaw_deg));
 }
 
+void SettingsPanel::setMount(double roll_deg, double pitch_deg, double yaw_deg) {
+  auto text = [](double deg) { return QString::number(std::round(deg * 1e6) / 1e6, 'g', 12); };
+  mount_roll_->setText(text(roll_deg));
+  mount_pitch_->setText(text(pitch_deg));
+  mount_yaw_->setText(text(yaw_deg));
+}
+
 void SettingsPanel::setAiding(AidingMode mode) {
   aiding_->setCurrentIndex(aiding_->findData(static_cast<int>(mode)));
 }
 
 QList<QLineEdit*> SettingsPanel::numberFields() const {
-  QList<QLineEdit*> l{lat_, lon_, height_, roll_, pitch_, yaw_, false_alarm_};
+  QList<QLineEdit*> l{lat_, lon_, height_, roll_, pitch_, yaw_, false_alarm_, mount_roll_, mount_pitch_, mount_yaw_};
   for (QLineEdit* e : var_) l << e;
   return l;
 }
@@ -285,6 +315,7 @@ void SettingsPanel::save(QSettings& s) const {
   s.setValue(QStringLiteral("gyro_bias_rad_s"), QVariantList{gyro_bias_rad_s_.x(), gyro_bias_rad_s_.y(), gyro_bias_rad_s_.z()});
   s.setValue(QStringLiteral("accel_bias_m_s2"), QVariantList{accel_bias_m_s2_.x(), accel_bias_m_s2_.y(), accel_bias_m_s2_.z()});
   s.setValue(QStringLiteral("aiding"), aiding_->currentData());
+  s.setValue(QStringLiteral("estimate_mount"), estimate_mount_->isChecked());
   s.setValue(QStringLiteral("detector"), kind_->currentData());
   s.setValue(QStringLiteral("window"), window_->value());
   s.setValue(QStringLiteral("multiplier"), multiplier_->value());
@@ -299,6 +330,7 @@ void SettingsPanel::restore(const QSettings& s) {
     if (v.isValid()) e->setText(v.toString());
   }
   if (const QVariant v = s.value(g + QStringLiteral("aiding")); v.isValid()) aiding_->setCurrentIndex(aiding_->findData(v.toInt()));
+  if (const QVariant v = s.value(g + QStringLiteral("estimate_mount")); v.isValid()) estimate_mount_->setChecked(v.toBool());
   if (const QVariant v = s.value(g + QStringLiteral("detector")); v.isValid()) kind_->setCurrentIndex(kind_->findData(v.toInt()));
   if (const QVariant v = s.value(g + QStringLiteral("window")); v.isValid()) window_->setValue(v.toInt());
   if (const QVariant v = s.value(g + QStringLiteral("multiplier")); v.isValid()) multiplier_->setValue(v.toDouble());

@@ -10,6 +10,7 @@
 
 #include "core/pipeline/pipeline.hpp"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -32,6 +33,10 @@ class SettingsPanel : public QWidget {
   void setInitialPosition(double lat_deg, double lon_deg, double height_m);
   void setInitialAttitude(double roll_deg, double pitch_deg, double yaw_deg);
   void setAiding(AidingMode mode);
+  // The IMU's attitude on the vehicle (PipelineOptions::mount), degrees; the attitude fields above and
+  // every attitude shown are then the vehicle's.
+  void setMount(double roll_deg, double pitch_deg, double yaw_deg);
+  QCheckBox* estimateMountBox() const { return estimate_mount_; }
   // The calibration every sample is corrected by (PipelineOptions gyro/accel bias); zero clears it.
   void setCalibration(const Eigen::Vector3d& gyro_bias_rad_s, const Eigen::Vector3d& accel_bias_m_s2);
   Eigen::Vector3d gyroBias_rad_s() const { return gyro_bias_rad_s_; }
@@ -52,6 +57,7 @@ class SettingsPanel : public QWidget {
   void restore(const QSettings& s);
 
   // For tests: the editable widgets by name ("lat", "lon", "height", "roll", "pitch", "yaw",
+  // "mount_roll", "mount_pitch", "mount_yaw",
   // "false_alarm", "var_gx", "var_gy", "var_gz" [(deg/s)^2], "var_ax", "var_ay", "var_az" [(m/s^2)^2]).
   QLineEdit* field(const QString& name) const;
   QComboBox* aidingBox() const { return aiding_; }
@@ -75,6 +81,8 @@ class SettingsPanel : public QWidget {
   QList<QLineEdit*> numberFields() const;
 
   QLineEdit *lat_, *lon_, *height_, *roll_, *pitch_, *yaw_, *false_alarm_;
+  QLineEdit *mount_roll_, *mount_pitch_, *mount_yaw_;
+  QCheckBox* estimate_mount_;
   QLineEdit* var_[6];
   QComboBox *aiding_, *kind_, *threshold_mode_;
   QPushButton *level_, *gyrocompass_, *clear_calibration_;

@@ -19,7 +19,9 @@ inline constexpr const char* kMountOptionHelp =
     "                       and every attitude written are then the vehicle's, and the NHC acts in the\n"
     "                       vehicle frame\n"
     "  --mount-rpy auto     with --aiding zupt+nhc: estimate the IMU's pitch and yaw on the vehicle from\n"
-    "                       the drive (printed with their 1-sigma); roll on the vehicle is taken as 0\n";
+    "                       the drive (printed with their 1-sigma); roll on the vehicle is taken as 0.\n"
+    "                       What is found is the axis the accelerometers integrate along: the triad's\n"
+    "                       own misalignment (a few tenths of a degree on MEMS units) is part of it\n";
 
 // Fills options.mount / estimate_mount from --mount-rpy; call after the aiding options are set.
 inline void mountOptionsFrom(const Args& args, PipelineOptions& options) {
