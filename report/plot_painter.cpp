@@ -365,20 +365,12 @@ void paintFigure(QPainter& p, const QRectF& rect, const ReportData& data, Figure
       spec.lines = {{QStringLiteral("roll"), kBlue, &s.time_s, &s.roll_deg, 180.0, false},
                     {QStringLiteral("pitch"), kRed, &s.time_s, &s.pitch_deg, 0.0, false}};
       paintPlot(p, top, spec, pt);
-      // Yaw in [0, 360) or (-180, 180], whichever wraps fewer times: a cart heading north would flicker
-      // between 0 and 360 in the first.
-      std::vector<double> signed_yaw(s.yaw_deg);
-      for (double& y : signed_yaw) y = y > 180.0 ? y - 360.0 : y;
-      auto wraps = [](const std::vector<double>& v) {
-        std::size_t n = 0;
-        for (std::size_t i = 1; i < v.size(); ++i) n += std::abs(v[i] - v[i - 1]) > 180.0 ? 1 : 0;
-        return n;
-      };
-      const bool use_signed = wraps(signed_yaw) < wraps(s.yaw_deg);
-      spec.title = use_signed ? QStringLiteral("Attitude: yaw (heading from north, -180..180)")
-                              : QStringLiteral("Attitude: yaw (heading from north, 0..360)");
+      // One yaw convention in every output (CSV, this report, the window): heading from north, clockwise
+      // positive (body FRD in NED), in [0, 360) deg. A cart heading north crosses 0/360; the line is
+      // broken there rather than drawn across the plot.
+      spec.title = QStringLiteral("Attitude: yaw (heading from north, clockwise, 0..360 deg)");
       spec.y_label = QStringLiteral("yaw [deg]");
-      spec.lines = {{QStringLiteral("yaw"), kGreen, &s.time_s, use_signed ? &signed_yaw : &s.yaw_deg, 180.0, false}};
+      spec.lines = {{QStringLiteral("yaw"), kGreen, &s.time_s, &s.yaw_deg, 180.0, false}};
       paintPlot(p, bottom, spec, pt);
       return;
     }

@@ -68,6 +68,8 @@ ReportData buildReportData(const ReportInputs& in, ReportCollector& collector) {
                            fixed(units::radToDeg(opt.initial.lon_rad), 9) + " deg, h " +
                            fixed(opt.initial.height_m, 3) + " m; roll " + fixed(a0.roll, 3) +
                            ", pitch " + fixed(a0.pitch, 3) + ", yaw " + fixed(a0.yaw, 3) + " deg");
+  sum("yaw convention", "heading from north, clockwise positive (body FRD in NED), 0..360 deg, as in the CSV "
+                        "and the window");
   if (std::isfinite(in.from_s) || std::isfinite(in.to_s)) {
     sum("rows exported", "device time in [" + g6(in.from_s) + ", " + g6(in.to_s) + "] s");
   }
@@ -155,7 +157,7 @@ ReportData buildReportData(const ReportInputs& in, ReportCollector& collector) {
 
 ReportData reportFromSamples(std::span<const ImuSample> samples, const PipelineOptions& options, bool smooth,
                              const std::vector<ExportAnnotation>& annotations, const std::string& source,
-                             double from_s, double to_s) {
+                             double from_s, double to_s, const RunJsonContent* run) {
   PipelineOptions o = options;
   const bool aided = o.aiding != AidingMode::None;
   smooth = smooth && aided;
@@ -195,7 +197,8 @@ ReportData reportFromSamples(std::span<const ImuSample> samples, const PipelineO
     if (a.end_s >= from_s && a.start_s <= to_s) in_range.push_back(a);
   }
   const std::string aiding_name = o.aiding == AidingMode::Zupt ? "zupt" : o.aiding == AidingMode::ZuptNhc ? "zupt+nhc" : "none";
-  const ReportInputs in{source, false, "", kNoRun, pipeline, aiding_name, smooth, rest, in_range, 0, 0, used, from_s, to_s};
+  const ReportInputs in{source,   run != nullptr, "", run ? *run : kNoRun, pipeline, aiding_name, smooth, rest,
+                        in_range, 0,              0,  used,              from_s,   to_s};
   return buildReportData(in, collector);
 }
 

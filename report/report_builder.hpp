@@ -37,9 +37,13 @@ ReportData buildReportData(const ReportInputs& in, ReportCollector& collector);
 // For the window (File > Export > PDF): runs `samples` through a Pipeline with `options` (RTS-smoothed
 // when `smooth` and aided) and builds the report of the rows with time_s in [from_s, to_s]. `source`
 // names the file or port. The still start for the error budget is the first options.rest_capture_s.
+// `run`: the run folder's metadata (readRunSession: run.json with the journal folded in) when the
+// samples are a live session's or a run's, so the report carries its device, recorder counters,
+// calibration and thresholds; nullptr for a plain file.
 ReportData reportFromSamples(std::span<const ImuSample> samples, const PipelineOptions& options, bool smooth,
                              const std::vector<ExportAnnotation>& annotations, const std::string& source,
                              double from_s = -std::numeric_limits<double>::infinity(),
-                             double to_s = std::numeric_limits<double>::infinity());
+                             double to_s = std::numeric_limits<double>::infinity(),
+                             const RunJsonContent* run = nullptr);
 
 }  // namespace sd::report

@@ -7,6 +7,7 @@ add_library(strapdown_ui STATIC
   export_dialog.cpp export_dialog.hpp
   main_window.cpp main_window.hpp
   main_window_actions.cpp main_window_calibrate.cpp main_window_live.cpp main_window_plots.cpp
+  main_window_journal.cpp session_journal.cpp session_journal.hpp
   reprocess_worker.cpp reprocess_worker.hpp
   run_export.cpp run_export.hpp
   sample_log.cpp sample_log.hpp
@@ -29,3 +30,8 @@ target_compile_definitions(strapdown_ui PUBLIC QT_NO_CAST_FROM_ASCII QT_NO_FOREA
 strapdown_warnings(strapdown_ui)
 # Fallback for "Start emulator" without a file open, in a build tree.
 target_compile_definitions(strapdown_ui PRIVATE STRAPDOWN_DEMO_DIR="${PROJECT_SOURCE_DIR}/resources/demo")
+# Help > About: the licence (the project has not declared one yet; set it here when it does) and the
+# documentation of a build tree (an installed build points at share/doc/strapdown beside the binary).
+set(STRAPDOWN_LICENSE "not declared yet (the project has no LICENSE file)" CACHE STRING "Licence named in Help > About")
+target_compile_definitions(strapdown_ui PRIVATE STRAPDOWN_LICENSE="${STRAPDOWN_LICENSE}"
+                           STRAPDOWN_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

@@ -2,6 +2,7 @@
 
 #include <QJsonArray>
 #include <QJsonObject>
+#include <algorithm>
 
 namespace sd::ui {
 
@@ -68,10 +69,19 @@ Qt::ItemFlags AnnotationModel::flags(const QModelIndex& index) const {
 
 int AnnotationModel::add(const Annotation& a) {
   const int row = rowCount();
+  Annotation item = a;
+  if (item.id == 0) item.id = next_id_;
+  next_id_ = std::max(next_id_, item.id + 1);
   beginInsertRows({}, row, row);
-  items_.push_back(a);
+  items_.push_back(item);
   endInsertRows();
   return row;
+}
+
+int AnnotationModel::rowOf(quint64 id) const {
+  for (std::size_t i = 0; i < items_.size(); ++i)
+    if (items_[i].id == id) return static_cast<int>(i);
+  return -1;
 }
 
 void AnnotationModel::remove(int row) {
@@ -115,6 +125,7 @@ bool AnnotationModel::fromJson(const QJsonDocument& doc) {
     a.end_s = std::max(a.start_s, o.value(QStringLiteral("end_s")).toDouble(a.start_s));
     a.label = o.value(QStringLiteral("label")).toString();
     a.category = o.value(QStringLiteral("category")).toString();
+    a.id = next_id_++;
     items_.push_back(a);
   }
   endResetModel();

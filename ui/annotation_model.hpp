@@ -14,6 +14,7 @@ struct Annotation {
   double end_s = 0.0;  // == start_s for an instant marker
   QString label;
   QString category;
+  quint64 id = 0;  // stable over edits (the run journal refers to it); AnnotationModel::add assigns it
   bool isRange() const { return end_s > start_s; }
 };
 
@@ -30,8 +31,10 @@ class AnnotationModel : public QAbstractTableModel {
   QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
   Qt::ItemFlags flags(const QModelIndex& index) const override;
 
-  // Returns the new row.
+  // Returns the new row. An id of 0 gets the next free one; a given id (a reopened run) is kept.
   int add(const Annotation& a);
+  // The row of annotation `id`, or -1.
+  int rowOf(quint64 id) const;
   void remove(int row);
   void clear();
   const std::vector<Annotation>& items() const { return items_; }
@@ -42,6 +45,7 @@ class AnnotationModel : public QAbstractTableModel {
 
  private:
   std::vector<Annotation> items_;
+  quint64 next_id_ = 1;
 };
 
 }  // namespace sd::ui

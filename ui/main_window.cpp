@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QProcess>
 #include <QScrollArea>
 #include <QSettings>
@@ -22,14 +23,19 @@
 #include <limits>
 
 #include "core/calib/stationary_detector.hpp"
+#include "core/io/run_format.hpp"
 #include "core/live/live_controller.hpp"
 #include "ui/annotation_model.hpp"
 #include "ui/attitude_indicator.hpp"
 #include "ui/calibrate_panel.hpp"
+#include "ui/elided_label.hpp"
+#include "ui/header_start.hpp"
+#include "ui/window_terms.hpp"
 #include "ui/plot/time_axis.hpp"
 #include "ui/plot/time_plot.hpp"
 #include "ui/plot/track_view.hpp"
 #include "ui/reprocess_worker.hpp"
+#include "ui/session_journal.hpp"
 #include "ui/session_model.hpp"
 #include "ui/settings_panel.hpp"
 #include "ui/source_panel.hpp"
@@ -54,11 +60,17 @@ MainWindow::MainWindow(bool persist, QWidget* parent)
   live_ = new live::LiveController(this);
   runs_root_ = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/runs");
   pdf_exporter_ = exportPdf;
+  journal_writer_ = new SessionJournalWriter(panel_, annotations_, this);
+  journal_writer_->setDeviceTimeSource([this] {
+    return source_mode_ != Source::Offline && last_health_.samples > 0 ? last_health_.device_time_s : std::nan("");
+  });
+  connect(journal_writer_, &SessionJournalWriter::failed, this, &MainWindow::reportError);
 
   buildPlots();
   buildDocks();
   buildMenus();
-  status_ = new QLabel(QStringLiteral("No file open (File > Open, Ctrl+O)"), this);
+  status_ = new ElidedLabel(QStringLiteral("No file open (File > Open, Ctrl+O)"), this);
+  status_->setObjectName(QStringLiteral("StatusText"));
   statusBar()->addWidget(status_, 1);
   frozen_chip_ = new QLabel(QStringLiteral("VIEW FROZEN (F)"), this);
   frozen_chip_->setObjectName(QStringLiteral("FrozenChip"));
@@ -80,9 +92,9 @@ MainWindow::MainWindow(bool persist, QWidget* parent)
   });
   frame_->start();
   connect(axis_, &TimeAxis::rangeChanged, this, [this] { dirty_ = true; });
-  connect(annotations_, &QAbstractItemModel::dataChanged, this, [this] { dirty_ = true; });
-  connect(annotations_, &QAbstractItemModel::rowsInserted, this, [this] { dirty_ = true; });
-  connect(annotations_, &QAbstractItemModel::rowsRemoved, this, [this] { dirty_ = true; });
+  connect(annotations_, &QAbstractItemModel::dataChanged, this, [this] { dirty_ = true, ++annotation_edits_; });
+  connect(annotations_, &QAbstractItemModel::rowsInserted, this, [this] { dirty_ = true, ++annotation_edits_; });
+  connect(annotations_, &QAbstractItemModel::rowsRemoved, this, [this] { dirty_ = true, ++annotation_edits_; });
   connect(annotations_, &QAbstractItemModel::modelReset, this, [this] { dirty_ = true; });
 
   connect(reprocessor_, &Reprocessor::loaded, this, &MainWindow::onLoaded);
@@ -162,12 +174,26 @@ void MainWindow::openFile(const QString& path) {
   stopLive();
   follow_job_ = 0;
   if (path != path_) {
+    journal_writer_->detach();  // the old run's journal must not record the clearing
     file_samples_ = {};
     file_start_s_ = file_end_s_ = 0.0;
     source_panel_->setReplayAvailable(true);
     annotations_->clear();
+    annotation_edits_saved_ = annotation_edits_;
     range_start_.reset();
     cursor_set_ = false;
+    path_ = path;
+    if (isRunFolder(path.toStdString())) {
+      restoreRunSession(path);
+    } else if (const auto start = headerStart(path)) {
+      panel_->setInitialPosition(start->lat_deg, start->lon_deg, start->height_m);
+      if (start->has_attitude) panel_->setInitialAttitude(start->roll_deg, start->pitch_deg, start->yaw_deg);
+      statusBar()->showMessage(QStringLiteral("start position from the file's header: %1, %2 deg, %3 m")
+                                   .arg(start->lat_deg, 0, 'f', 6)
+                                   .arg(start->lon_deg, 0, 'f', 6)
+                                   .arg(start->height_m, 0, 'f', 1),
+                               6000);
+    }
   }
   path_ = path;
   axis_->showAll();
@@ -179,6 +205,7 @@ QString MainWindow::lastFile() const { return QSettings().value(QStringLiteral("
 
 void MainWindow::rerun() {
   debounce_->stop();
+  journal_writer_->noteSettings();  // the settings take effect now
   if (source_mode_ != Source::Offline) {
     if (const auto options = panel_->options()) rerunLive(*options);
     return;
@@ -200,7 +227,7 @@ void MainWindow::rerun() {
 
 void MainWindow::onLoaded(const RunInfo&, const QStringList& problems) {
   if (!problems.isEmpty()) {
-    problems_->addItems(problems);
+    for (const QString& p : problems) problems_->addItem(inWindowTerms(p));
     if (auto* dock = findChild<QDockWidget*>(QStringLiteral("ProblemsDock"))) dock->raise();
   }
   updateStatus();
@@ -271,8 +298,9 @@ SharedSamples MainWindow::sessionSamples() const {
   return live_samples_shown_ ? live_samples_->snapshot() : file_samples_;
 }
 
-void MainWindow::reportError(const QString& message) {
-  if (message.isEmpty()) return;
+void MainWindow::reportError(const QString& raw) {
+  if (raw.isEmpty()) return;
+  const QString message = inWindowTerms(raw);
   statusBar()->showMessage(message, 10000);
   if (reported_.contains(message)) return;  // once in the log; the status bar shows the latest
   reported_.insert(message);
@@ -311,7 +339,33 @@ void MainWindow::setDark(bool dark) {
   dirty_ = true;
 }
 
+QStringList MainWindow::unsavedWork() const {
+  QStringList out;
+  if (const QString why = panel_->invalidReason(); !why.isEmpty())
+    out << QStringLiteral("a setting is not valid and was not applied (%1)").arg(why);
+  if (range_start_)
+    out << QStringLiteral("a range begun at %1 s is not ended (press R again to end it)").arg(*range_start_, 0, 'f', 3);
+  if (!journal_writer_->attached() && annotations_->rowCount() > 0 && annotation_edits_ != annotation_edits_saved_)
+    out << QStringLiteral("%1 annotation(s) of %2 are not saved: a plain file has no run folder to keep them "
+                          "(File > Export annotations)")
+               .arg(annotations_->rowCount())
+               .arg(QFileInfo(path_).fileName());
+  return out;
+}
+
 void MainWindow::closeEvent(QCloseEvent* e) {
+  journal_writer_->noteSettings();
+  if (const QStringList lost = unsavedWork(); !lost.isEmpty()) {
+    const QString text = QStringLiteral("Closing now loses:\n- ") + lost.join(QStringLiteral("\n- "));
+    const bool close = confirm_close_ ? confirm_close_(text)
+                                      : QMessageBox::warning(this, QStringLiteral("Unsaved work"), text,
+                                                             QMessageBox::Discard | QMessageBox::Cancel,
+                                                             QMessageBox::Cancel) == QMessageBox::Discard;
+    if (!close) {
+      e->ignore();
+      return;
+    }
+  }
   if (persist_) {
     QSettings s;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());

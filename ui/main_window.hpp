@@ -17,6 +17,7 @@
 #include <QList>
 #include <QMainWindow>
 #include <QSet>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -44,6 +45,7 @@ class AttitudeIndicator;
 class CalibratePanel;
 class ExportDialog;
 class Reprocessor;
+class SessionJournalWriter;
 class SessionModel;
 class SettingsPanel;
 class SourcePanel;
@@ -100,6 +102,7 @@ class MainWindow : public QMainWindow {
   // The `strapdown` binary (default: next to this executable).
   void setCliPath(const QString& path) { cli_path_ = path; }
   bool emulatorRunning() const;
+  qint64 emulatorPid() const;  // 0 when none
   const live::LiveHealth& lastHealth() const { return last_health_; }
   QString stateChipText() const;
   // Brings the Source tab to the front (it shares the left dock area with Settings).
@@ -149,8 +152,22 @@ class MainWindow : public QMainWindow {
   // The report room's writer (wired at merge); the dialog offers PDF only when one is set.
   void setPdfExporter(PdfExporter exporter) { pdf_exporter_ = std::move(exporter); }
 
+  // File > Open's choice: a file inside a run folder means the run folder.
+  static QString openTarget(const QString& picked);
+  // Help > About: version, licence, where the documentation is.
+  static QString aboutText();
+
   // An error reported once: the log (Input problems) and the status bar; repeats are counted, not shown.
   void reportError(const QString& message);
+
+  // The run journal (ui/session_journal.hpp): attached to the live session's run folder, or to a run
+  // folder opened with File > Open, so what the operator enters is on disk at once.
+  SessionJournalWriter* journal() const { return journal_writer_; }
+  // What closing now would lose (empty: nothing): an invalid setting not applied, a range begun and
+  // not ended, annotations of a plain file not exported. Close asks before losing it.
+  QStringList unsavedWork() const;
+  // Replaces the close question (tests): return true to close anyway.
+  void setCloseConfirmer(std::function<bool(const QString&)> f) { confirm_close_ = std::move(f); }
 
  Q_SIGNALS:
   void runFinished(quint64 job);
@@ -170,9 +187,13 @@ class MainWindow : public QMainWindow {
   void updateStatus();
   void showShortcuts();
   void chooseFile();
+  void chooseRunFolder();
+  void showAbout();
   void chooseExport();
   void buildSourceDock();
   void buildCalibrateDock();
+  // A run folder: its journal into the panel and the annotations; journaling goes on into it.
+  void restoreRunSession(const QString& dir);
   void startLive(const live::SessionRequest& request, Source mode);
   void onLiveBatch(const live::LiveBatchPtr& batch);
   // A settings change during a live session: serial re-runs its samples so far and follows;
@@ -232,6 +253,10 @@ class MainWindow : public QMainWindow {
   bool frozen_ = false;
   QLabel* frozen_chip_ = nullptr;
   PdfExporter pdf_exporter_;
+  SessionJournalWriter* journal_writer_ = nullptr;
+  quint64 annotation_edits_ = 0;  // plain files: edits, and their count at the last export
+  mutable quint64 annotation_edits_saved_ = 0;
+  std::function<bool(const QString&)> confirm_close_;
   QSet<QString> reported_;
   QAction* freeze_action_ = nullptr;
 };

@@ -3,6 +3,7 @@
 // writer, on a worker thread) and the help dialog.
 #include <QAction>
 #include <QApplication>
+#include <QCoreApplication>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QFile>
@@ -19,6 +20,7 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include "core/io/run_format.hpp"
 #include "ui/annotation_model.hpp"
 #include "ui/export_dialog.hpp"
 #include "ui/main_window.hpp"
@@ -32,6 +34,8 @@ namespace sd::ui {
 void MainWindow::buildMenus() {
   auto* file = menuBar()->addMenu(QStringLiteral("&File"));
   file->addAction(QStringLiteral("&Open recording..."), QKeySequence::Open, this, &MainWindow::chooseFile);
+  file->addAction(QStringLiteral("Open run &folder..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this,
+                  &MainWindow::chooseRunFolder);
   file->addAction(QStringLiteral("E&xport run..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), this, [this] {
     ExportDialog* d = makeExportDialog();
     if (d->exec() == QDialog::Accepted) exportFromDialog(*d);
@@ -79,6 +83,7 @@ void MainWindow::buildMenus() {
 
   auto* help = menuBar()->addMenu(QStringLiteral("&Help"));
   help->addAction(QStringLiteral("&Keyboard shortcuts"), QKeySequence::HelpContents, this, &MainWindow::showShortcuts);
+  help->addAction(QStringLiteral("&About Strapdown Studio"), this, &MainWindow::showAbout);
 }
 
 double MainWindow::markTime() const { return cursor_set_ ? cursor_t_ : session_->endTime(); }
@@ -120,13 +125,65 @@ bool MainWindow::exportAnnotations(const QString& path, QString& error) const {
     error = path + QStringLiteral(": ") + f.errorString();
     return false;
   }
+  annotation_edits_saved_ = annotation_edits_;
   return true;
 }
 
 void MainWindow::chooseFile() {
-  const QString p = QFileDialog::getOpenFileName(this, QStringLiteral("Open recording"), QFileInfo(path_).path(),
-                                                 QStringLiteral("IMU files (*.txt *.csv *.bin *.log);;All files (*)"));
-  if (!p.isEmpty()) openFile(p);
+  const QString p = QFileDialog::getOpenFileName(
+      this, QStringLiteral("Open recording"), QFileInfo(path_).path(),
+      QStringLiteral("IMU files and runs (*.txt *.csv *.bin *.log *.dmu run.json);;All files (*)"));
+  if (!p.isEmpty()) openFile(openTarget(p));
+}
+
+QString MainWindow::openTarget(const QString& picked) {
+  // A file inside a run folder (run.json, samples.csv, ...) opens the run: its session comes with it.
+  const QString dir = QFileInfo(picked).absolutePath();
+  if (QFileInfo(picked).isFile() && isRunFolder(dir.toStdString())) return dir;
+  return picked;
+}
+
+void MainWindow::chooseRunFolder() {
+  const QString dir = QFileDialog::getExistingDirectory(this, QStringLiteral("Open run folder"),
+                                                        last_run_dir_.isEmpty() ? runs_root_ : last_run_dir_);
+  if (dir.isEmpty()) return;
+  if (!isRunFolder(dir.toStdString())) {
+    reportError(QStringLiteral("%1 is not a run folder (it has no run.json)").arg(dir));
+    return;
+  }
+  openFile(dir);
+}
+
+void MainWindow::showAbout() {
+  auto* d = new QDialog(this);
+  d->setObjectName(QStringLiteral("AboutDialog"));
+  d->setWindowTitle(QStringLiteral("About Strapdown Studio"));
+  d->setAttribute(Qt::WA_DeleteOnClose);
+  auto* l = new QVBoxLayout(d);
+  auto* text = new QLabel(aboutText(), d);
+  text->setObjectName(QStringLiteral("AboutText"));
+  text->setTextFormat(Qt::RichText);
+  text->setOpenExternalLinks(true);
+  text->setWordWrap(true);
+  l->addWidget(text);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, d);
+  connect(buttons, &QDialogButtonBox::rejected, d, &QDialog::close);
+  l->addWidget(buttons);
+  d->show();
+}
+
+QString MainWindow::aboutText() {
+  // The documentation: installed beside the binaries (share/doc/strapdown), else the source tree's docs/.
+  QString docs = QCoreApplication::applicationDirPath() + QStringLiteral("/../share/doc/strapdown");
+  if (!QFileInfo::exists(docs)) docs = QStringLiteral(STRAPDOWN_DOCS_DIR);
+  return QStringLiteral("<h3>Strapdown Studio %1</h3>"
+                        "<p>Strapdown inertial navigation for recorded and live IMU data: processing, "
+                        "ZUPT/NHC aiding, calibration, live recording and reports.</p>"
+                        "<p>Licence: %2. Qt %3 (LGPL v3).</p>"
+                        "<p>Documentation: <a href=\"file://%4\">%4</a> (gui.md for this window, run-format.md "
+                        "for run folders) and <code>strapdown --help</code>.</p>")
+      .arg(QStringLiteral(STRAPDOWN_VERSION), QStringLiteral(STRAPDOWN_LICENSE), QString::fromLatin1(qVersion()),
+           QFileInfo(docs).absoluteFilePath().toHtmlEscaped());
 }
 
 void MainWindow::chooseExport() {
@@ -179,6 +236,8 @@ RunExportRequest MainWindow::exportRequest(bool visible_only, const QString& csv
   r.samples = sessionSamples();
   r.annotations = annotations_->items();
   r.source = live_samples_shown_ ? live_source_ : path_;
+  if (live_samples_shown_) r.run_dir = last_run_dir_;
+  else if (isRunFolder(path_.toStdString())) r.run_dir = path_;
   return r;
 }
 
@@ -187,30 +246,46 @@ void MainWindow::exportFromDialog(const ExportDialog& d) {
     reportError(QStringLiteral("export: no file name given"));
     return;
   }
-  RunExportRequest r = exportRequest(d.visibleRangeOnly(), d.path(), d.format() == ExportDialog::Format::CsvJson);
-  if (d.format() == ExportDialog::Format::Pdf) {
-    if (!pdf_exporter_) {
-      reportError(QStringLiteral("export: PDF reports are not available in this build"));
-      return;
-    }
-    // Processing the whole session and drawing the pages takes seconds: off the GUI thread (QPainter
-    // on a QPdfWriter is allowed there).
-    statusBar()->showMessage(QStringLiteral("writing the report %1 ...").arg(d.path()));
-    auto error = std::make_shared<QString>();
-    auto ok = std::make_shared<bool>(false);
-    QThread* t = QThread::create([exporter = pdf_exporter_, p = PdfExportRequest{r, d.path()}, error, ok] {
-      *ok = exporter(p, *error);
-    });
-    connect(t, &QThread::finished, this, [this, t, error, ok, path = d.path()] {
-      t->deleteLater();
-      if (!*ok) reportError(QStringLiteral("export failed: ") + *error);
-      else statusBar()->showMessage(QStringLiteral("exported ") + path, 5000);
-      Q_EMIT runExported(*ok, *ok ? path : *error);
-    });
-    t->start();
+  const ExportDialog::Format format = d.format();
+  RunExportRequest r = exportRequest(d.visibleRangeOnly(), d.path(), format == ExportDialog::Format::CsvJson);
+  if (format == ExportDialog::Format::CsvJson || format == ExportDialog::Format::Csv) {
+    exportRunAsync(r);
     return;
   }
-  exportRunAsync(r);
+  const bool report = format == ExportDialog::Format::Pdf || ExportDialog::writesFolder(format);
+  if (report && !pdf_exporter_) {
+    reportError(QStringLiteral("export: reports and plots are not available in this build"));
+    return;
+  }
+  // Processing the whole session and drawing takes seconds: off the GUI thread (QPainter on a
+  // QPdfWriter, QImage and QSvgGenerator is allowed there).
+  std::function<bool(QString&)> job;
+  const QString path = d.path();
+  switch (format) {
+    case ExportDialog::Format::Pdf:
+      job = [exporter = pdf_exporter_, p = PdfExportRequest{r, path}](QString& e) { return exporter(p, e); };
+      break;
+    case ExportDialog::Format::Png:
+    case ExportDialog::Format::Svg:
+      job = [p = PdfExportRequest{r, path}, svg = format == ExportDialog::Format::Svg, path](QString& e) {
+        return exportPlotImages(p, path, svg, e);
+      };
+      break;
+    default:
+      job = [r, path, kml = format == ExportDialog::Format::Kml](QString& e) { return exportTrack(r, path, kml, e); };
+      break;
+  }
+  statusBar()->showMessage(QStringLiteral("exporting to %1 ...").arg(path));
+  auto error = std::make_shared<QString>();
+  auto ok = std::make_shared<bool>(false);
+  QThread* t = QThread::create([job, error, ok] { *ok = job(*error); });
+  connect(t, &QThread::finished, this, [this, t, error, ok, path] {
+    t->deleteLater();
+    if (!*ok) reportError(QStringLiteral("export failed: ") + *error);
+    else statusBar()->showMessage(QStringLiteral("exported ") + path, 5000);
+    Q_EMIT runExported(*ok, *ok ? path : *error);
+  });
+  t->start();
 }
 
 void MainWindow::exportRunAsync(const RunExportRequest& request) {

@@ -13,6 +13,7 @@
 #include "core/nav/units.hpp"
 #include "ui/calibrate_panel.hpp"
 #include "ui/main_window.hpp"
+#include "ui/session_journal.hpp"
 #include "ui/settings_panel.hpp"
 
 namespace sd::ui {
@@ -35,7 +36,11 @@ void MainWindow::buildCalibrateDock() {
   connect(calibrate_, &CalibratePanel::applyRequested, this, &MainWindow::applyCapture);
   connect(calibrate_, &CalibratePanel::captureFinished, this, [this](bool done) {
     if (done) {
-      if (const auto o = panel_->options()) calibrate_->setBiases(biasesFromCapture(calibrate_->capture()->result, o->initial));
+      if (const auto o = panel_->options()) {
+        const CaptureBiases b = biasesFromCapture(calibrate_->capture()->result, o->initial);
+        calibrate_->setBiases(b);
+        journal_writer_->noteCapture(calibrate_->capture()->result, b);
+      }
     }
     statusBar()->showMessage(QStringLiteral("calibrate: ") + calibrate_->message(), 8000);
   });
@@ -107,6 +112,7 @@ void MainWindow::applyCapture() {
   calibrate_->setBiases(b);
   panel_->setCalibration(calibrate_->applyGyro() ? b.gyro_rad_s : Eigen::Vector3d::Zero(),
                          calibrate_->applyAccel() ? b.accel_m_s2 : Eigen::Vector3d::Zero());
+  journal_writer_->noteSettings();  // at once, not after the re-run's pause
   statusBar()->showMessage(QStringLiteral("calibration applied: re-running"), 4000);
 }
 

@@ -15,9 +15,12 @@
 
 #include "core/calib/stationary_detector.hpp"
 #include "core/live/live_controller.hpp"
+#include "core/nav/rotation.hpp"
+#include "core/nav/units.hpp"
 #include "ui/calibrate_panel.hpp"
 #include "ui/main_window.hpp"
 #include "ui/reprocess_worker.hpp"
+#include "ui/session_journal.hpp"
 #include "ui/session_model.hpp"
 #include "ui/settings_panel.hpp"
 #include "ui/source_panel.hpp"
@@ -93,6 +96,21 @@ void MainWindow::connectSerial() {
   last_run_dir_ = QDir(runs_root_).filePath(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
   QDir().mkpath(runs_root_);
   r.record_dir = last_run_dir_.toStdString();
+  // The journal first: everything entered from now on is on disk before the first sample arrives.
+  QString why;
+  if (!journal_writer_->attach(last_run_dir_, false, why)) {
+    reportError(QStringLiteral("cannot connect: the run folder cannot be written (%1)").arg(why));
+    return;
+  }
+  journal_writer_->noteSession(r.serial.port, r.serial.baud);
+  // run.json starts with the settings in force at Connect; the journal has every change after.
+  const EulerAngles e0 = eulerFromDcm(options->initial.C_n_b);
+  r.metadata.init_lat_deg = units::radToDeg(options->initial.lat_rad);
+  r.metadata.init_lon_deg = units::radToDeg(options->initial.lon_rad);
+  r.metadata.init_height_m = options->initial.height_m;
+  r.metadata.init_roll_deg = units::radToDeg(e0.roll_rad);
+  r.metadata.init_pitch_deg = units::radToDeg(e0.pitch_rad);
+  r.metadata.init_yaw_deg = units::radToDeg(e0.yaw_rad);
   live_source_ = r.serial.port;
   startLive(r, Source::Serial);
 }
@@ -165,6 +183,8 @@ bool MainWindow::startEmulator(QString& error) {
 }
 
 bool MainWindow::emulatorRunning() const { return emulator_ && emulator_->state() != QProcess::NotRunning; }
+
+qint64 MainWindow::emulatorPid() const { return emulatorRunning() ? emulator_->processId() : 0; }
 
 void MainWindow::stopEmulator() {
   if (!emulator_) return;

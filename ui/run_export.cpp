@@ -2,12 +2,15 @@
 
 #include <QDateTime>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <deque>
 
 #include "core/io/export_run.hpp"
+#include "core/io/export_track.hpp"
+#include "core/io/run_journal.hpp"
 #include "core/nav/rotation.hpp"
 #include "core/nav/units.hpp"
 #include "report/pdf_report.hpp"
@@ -117,6 +120,7 @@ RunExportResult exportRun(const RunExportRequest& r) {
           ", " + num(options.gyro_bias_rad_s.z()),
       "calibration.accel_bias_m_s2 = " + num(options.accel_bias_m_s2.x()) + ", " + num(options.accel_bias_m_s2.y()) +
           ", " + num(options.accel_bias_m_s2.z()),
+      "yaw convention: heading from north, clockwise positive (NED, body FRD), degrees in [0, 360)",
       "units: SI and degrees as named; body FRD, navigation NED; accel is specific force; flags 0/1; "
       "detector statistic and threshold dimensionless; event = annotation labels"});
 
@@ -150,9 +154,22 @@ RunExportResult exportRun(const RunExportRequest& r) {
     return res;
   }
   if (!r.json_path.isEmpty()) {
+    QJsonObject root = metadata(r, res);
+    if (!r.run_dir.isEmpty()) {
+      // The run as it stands: device identity, recorder counters, calibration and thresholds in force.
+      RunJsonContent meta;
+      SessionJournal journal;
+      std::string why;
+      if (!readRunSession(r.run_dir.toStdString(), meta, journal, why)) {
+        res.error = QString::fromStdString(why);
+        return res;
+      }
+      root[QStringLiteral("run_folder")] = r.run_dir;
+      root[QStringLiteral("run")] = QJsonDocument::fromJson(QByteArray::fromStdString(jsonToText(meta.root))).object();
+    }
     QFile f(r.json_path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
-        f.write(QJsonDocument(metadata(r, res)).toJson()) < 0 || !f.flush()) {
+        f.write(QJsonDocument(root).toJson()) < 0 || !f.flush()) {
       res.error = r.json_path + QStringLiteral(": ") + f.errorString();
       return res;
     }
@@ -165,19 +182,61 @@ RunExportResult exportRun(const RunExportRequest& r) {
   return res;
 }
 
-bool exportPdf(const PdfExportRequest& p, QString& error) {
-  const RunExportRequest& r = p.run;
+namespace {
+// The report of the request's samples; with a run folder, its metadata (device, counters, calibration,
+// thresholds) as the run holds it now.
+std::optional<report::ReportData> reportOf(const RunExportRequest& r, QString& error) {
   if (r.samples.empty()) {
     error = QStringLiteral("no samples to report");
-    return false;
+    return std::nullopt;
   }
   std::vector<ExportAnnotation> annotations;
   annotations.reserve(r.annotations.size());
   for (const Annotation& a : r.annotations) annotations.push_back({a.start_s, a.end_s, a.label.toStdString()});
+  RunJsonContent meta;
+  SessionJournal journal;
+  std::string why;
+  const bool have_run = !r.run_dir.isEmpty() && readRunSession(r.run_dir.toStdString(), meta, journal, why);
+  if (!r.run_dir.isEmpty() && !have_run) {
+    error = QString::fromStdString(why);
+    return std::nullopt;
+  }
   const bool smooth = r.options.record_for_smoothing && r.options.aiding != AidingMode::None;
-  const report::ReportData data = report::reportFromSamples(r.samples.span(), r.options, smooth, annotations,
-                                                            r.source.toStdString(), r.from_s, r.to_s);
-  return report::writePdfReport(data, p.pdf_path, &error);
+  return report::reportFromSamples(r.samples.span(), r.options, smooth, annotations,
+                                   (r.run_dir.isEmpty() ? r.source : r.run_dir).toStdString(), r.from_s, r.to_s,
+                                   have_run ? &meta : nullptr);
+}
+}  // namespace
+
+bool exportPdf(const PdfExportRequest& p, QString& error) {
+  const auto data = reportOf(p.run, error);
+  return data && report::writePdfReport(*data, p.pdf_path, &error);
+}
+
+bool exportPlotImages(const PdfExportRequest& p, const QString& dir, bool svg, QString& error) {
+  const auto data = reportOf(p.run, error);
+  QStringList written;
+  return data && report::writePlotImages(*data, dir, svg ? report::ImageFormat::Svg : report::ImageFormat::Png,
+                                         &written, &error);
+}
+
+bool exportTrack(const RunExportRequest& r, const QString& path, bool kml, QString& error) {
+  const auto data = reportOf(r, error);
+  if (!data) return false;
+  const report::Series& s = data->series;
+  std::vector<TrackPoint> track;
+  track.reserve(s.time_s.size());
+  for (std::size_t i = 0; i < s.time_s.size(); ++i) track.push_back({s.time_s[i], s.lat_deg[i], s.lon_deg[i], s.height_m[i]});
+  std::vector<ExportAnnotation> notes;
+  for (const Annotation& a : r.annotations)
+    if (a.end_s >= r.from_s && a.start_s <= r.to_s) notes.push_back({a.start_s, a.end_s, a.label.toStdString()});
+  TrackOptions options;
+  options.name = QFileInfo(r.run_dir.isEmpty() ? r.source : r.run_dir).fileName().toStdString();
+  std::string why;
+  const bool ok = kml ? writeKml(path.toStdString(), track, notes, options, why)
+                      : writeGpx(path.toStdString(), track, notes, options, why);
+  if (!ok) error = QString::fromStdString(why);
+  return ok;
 }
 
 }  // namespace sd::ui

@@ -31,6 +31,9 @@ struct RunExportRequest {
   SharedSamples samples;
   std::vector<Annotation> annotations;
   QString source;  // file or port, for the header
+  // The run folder of a live session or of a reopened run (empty for a plain file): the report and
+  // the JSON carry its device, recorder counters, calibration and thresholds (run.json + journal).
+  QString run_dir;
 };
 
 struct RunExportResult {
@@ -49,5 +52,11 @@ struct PdfExportRequest {
 };
 using PdfExporter = std::function<bool(const PdfExportRequest& request, QString& error)>;
 bool exportPdf(const PdfExportRequest& request, QString& error);
+
+// The report's plots as PNG or SVG files into the folder `dir` (pdf_path unused), as
+// `strapdown export --png/--svg`.
+bool exportPlotImages(const PdfExportRequest& request, const QString& dir, bool svg, QString& error);
+// The track (one point per 0.1 s) with the annotations, as `strapdown export --kml/--gpx`.
+bool exportTrack(const RunExportRequest& request, const QString& path, bool kml, QString& error);
 
 }  // namespace sd::ui

@@ -1,5 +1,7 @@
 #include "ui/session_model.hpp"
 
+#include <limits>
+
 #include <array>
 #include <cmath>
 
@@ -51,8 +53,11 @@ void SessionModel::append(quint64 job, const SessionBatch& batch) {
     v[kPosELo] = f(ned.y() - o.sigma_pos_ned_m.y());
     v[kSigmaYaw] = deg(o.sigma_yaw_rad);
     v[kCorrNE] = f(o.corr_ne);
-    v[kStatistic] = f(o.detection.statistic);
-    v[kThreshold] = f(o.detection.threshold);
+    // No threshold yet (the still start the detector learns its thresholds from): nothing to show,
+    // rather than a statistic and threshold of 0 that read like a measurement.
+    const bool armed = o.detection.threshold > 0.0;
+    v[kStatistic] = armed ? f(o.detection.statistic) : std::numeric_limits<float>::quiet_NaN();
+    v[kThreshold] = armed ? f(o.detection.threshold) : std::numeric_limits<float>::quiet_NaN();
     v[kStationary] = o.stationary ? 1.0f : 0.0f;
     const double t = o.nav.time_s;
     nav_.append(t, v);

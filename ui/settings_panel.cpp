@@ -19,18 +19,24 @@
 namespace sd::ui {
 
 namespace {
-double number(const QLineEdit* e) { return QLocale::c().toDouble(e->text()); }
-bool valid(const QLineEdit* e) { return e->hasAcceptableInput(); }
+double number(const QLineEdit* e) { return QLocale::c().toDouble(e->text().trimmed()); }
+// No QValidator on the fields: a validator refuses keystrokes that leave the text out of range, so
+// "200" typed into latitude became "20" and "1e9" into height "19" without a word. The text is kept as
+// typed; a value that does not parse or lies outside [lo, hi] marks the field red and names the range.
+bool valid(const QLineEdit* e) {
+  bool ok = false;
+  const double v = QLocale::c().toDouble(e->text().trimmed(), &ok);
+  return ok && std::isfinite(v) && v >= e->property("lo").toDouble() && v <= e->property("hi").toDouble();
+}
 }  // namespace
 
 QLineEdit* SettingsPanel::addField(const QString& name, double lo, double hi, int decimals, const QString& value) {
   auto* e = new QLineEdit(value, this);
   e->setObjectName(name);
-  auto* v = new QDoubleValidator(lo, hi, decimals, e);
-  v->setNotation(QDoubleValidator::StandardNotation);
-  v->setLocale(QLocale::c());
-  e->setValidator(v);
-  e->setToolTip(QStringLiteral("%1 to %2").arg(lo).arg(hi));
+  e->setProperty("lo", lo);
+  e->setProperty("hi", hi);
+  e->setProperty("decimals", decimals);
+  e->setToolTip(QStringLiteral("allowed: %1 to %2").arg(lo).arg(hi));
   connect(e, &QLineEdit::textChanged, this, &SettingsPanel::onEdited);
   return e;
 }
@@ -168,13 +174,20 @@ QString SettingsPanel::invalidReason() const {
       {var_[2], "gyro z variance threshold must be positive"}, {var_[3], "accel x variance threshold must be positive"},
       {var_[4], "accel y variance threshold must be positive"}, {var_[5], "accel z variance threshold must be positive"}};
   for (const auto& [e, why] : fields)
-    if (!valid(e)) return QString::fromLatin1(why);
+    if (!valid(e)) return QStringLiteral("\"%1\": %2").arg(e->text(), QString::fromLatin1(why));
   return {};
 }
 
 void SettingsPanel::onEdited() {
-  for (QLineEdit* e : numberFields())
-    e->setStyleSheet(valid(e) ? QString() : QStringLiteral("QLineEdit { border: 2px solid #d04040; }"));
+  for (QLineEdit* e : numberFields()) {
+    const bool ok = valid(e);
+    e->setStyleSheet(ok ? QString() : QStringLiteral("QLineEdit { border: 2px solid #d04040; }"));
+    e->setProperty("invalid", !ok);
+    e->setToolTip(QStringLiteral("%1allowed: %2 to %3")
+                      .arg(ok ? QString() : QStringLiteral("not valid: \"%1\" - ").arg(e->text()))
+                      .arg(e->property("lo").toDouble())
+                      .arg(e->property("hi").toDouble()));
+  }
   const bool aided = aiding_->currentData().toInt() != static_cast<int>(AidingMode::None);
   residual_window_->setEnabled(aided);
   false_alarm_->setEnabled(aided);
@@ -220,7 +233,7 @@ void SettingsPanel::setInitialPosition(double lat_deg, double lon_deg, double he
 }
 
 void SettingsPanel::setInitialAttitude(double roll_deg, double pitch_deg, double yaw_deg) {
-  // Rounded to the fields' 6 decimals (1e-6 deg), so the validator accepts what is filled in.
+  // Rounded to 1e-6 deg: more digits than the alignment's accuracy only clutter the field.
   auto text = [](double deg) { return QString::number(std::round(deg * 1e6) / 1e6, 'g', 12); };
   roll_->setText(text(roll_deg));
   pitch_->setText(text(pitch_deg));

@@ -14,8 +14,9 @@ struct ShortcutHelp {
 
 inline const std::vector<ShortcutHelp>& shortcutHelp() {
   static const std::vector<ShortcutHelp> list = {
-      {QStringLiteral("Ctrl+O"), QStringLiteral("open a recording")},
-      {QStringLiteral("Ctrl+Shift+E"), QStringLiteral("export the run or the visible range (CSV + JSON)")},
+      {QStringLiteral("Ctrl+O"), QStringLiteral("open a recording (a file inside a run folder opens the run)")},
+      {QStringLiteral("Ctrl+Shift+O"), QStringLiteral("open a run folder (with the start, settings and annotations entered)")},
+      {QStringLiteral("Ctrl+Shift+E"), QStringLiteral("export the run or the visible range (CSV, JSON, PDF, PNG, SVG, KML, GPX)")},
       {QStringLiteral("Ctrl+E"), QStringLiteral("export annotations as JSON")},
       {QStringLiteral("Ctrl+Q"), QStringLiteral("quit")},
       {QStringLiteral("F"), QStringLiteral("freeze / unfreeze the view (data keeps arriving and being recorded)")},

@@ -1,5 +1,7 @@
 #include "ui/source_panel.hpp"
 
+#include "ui/elided_label.hpp"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -62,8 +64,8 @@ SourcePanel::SourcePanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(disconnect_);
   form->addRow(buttons);
   emulator_ = new QPushButton(QStringLiteral("Start emulator"));
-  emulator_->setToolTip(
-      QStringLiteral("strapdown emulate --loop on the open file (or the bundled demo run)"));
+  emulator_->setToolTip(QStringLiteral("plays the open file (or the bundled demo run) in a loop through a "
+                                      "simulated DMU on a pseudo-terminal, and connects to it"));
   form->addRow(emulator_);
   top->addWidget(dev);
 
@@ -95,6 +97,9 @@ SourcePanel::SourcePanel(QWidget* parent) : QWidget(parent) {
   health_->setObjectName(QStringLiteral("SourceHealth"));
   health_->setTextFormat(Qt::RichText);
   hl->addWidget(health_);
+  message_ = new ElidedLabel;
+  message_->setObjectName(QStringLiteral("SourceMessage"));
+  hl->addWidget(message_);
   top->addWidget(hb);
   top->addStretch(1);
 
@@ -201,23 +206,31 @@ QString SourcePanel::stateText() const {
   return state_->text();
 }
 
+QLabel* SourcePanel::messageLabel() const { return message_; }
+
 void SourcePanel::setHealth(const live::LiveHealth& h) {
   auto row = [](const QString& k, const QString& v) {
     return QStringLiteral("<tr><td>%1</td><td align=right>&nbsp;&nbsp;%2</td></tr>").arg(k, v);
   };
+  // "-" until a session has produced something to count: a 0 before Connect would read as a measurement.
+  const bool none = h.samples == 0 && h.bytes == 0 &&
+                    (h.state == live::LinkState::Idle || h.state == live::LinkState::Connecting);
+  auto count = [none](std::uint64_t v) { return none ? QStringLiteral("-") : QString::number(v); };
   QString t = QStringLiteral("<table width=\"100%\" cellspacing=0 cellpadding=1>");
   t += row(QStringLiteral("rate (measured / nominal)"),
-           QStringLiteral("%1 / %2 Hz").arg(h.measured_rate_hz, 0, 'f', 1).arg(h.nominal_rate_hz, 0, 'f', 0));
-  t += row(QStringLiteral("samples"), QString::number(h.samples));
-  t += row(QStringLiteral("lost packets"), QString::number(h.lost_packets));
-  t += row(QStringLiteral("checksum failures"), QString::number(h.checksum_failures));
-  t += row(QStringLiteral("resyncs"), QString::number(h.resyncs));
-  t += row(QStringLiteral("timestamp anomalies"), QString::number(h.timestamp_anomalies));
-  t += row(QStringLiteral("link losses"), QString::number(h.link_losses));
+           none || h.samples == 0 ? QStringLiteral("- / %1").arg(h.nominal_rate_hz > 0.0 ? QString::number(h.nominal_rate_hz, 'f', 0) + QStringLiteral(" Hz") : QStringLiteral("-"))
+                                  : QStringLiteral("%1 / %2 Hz").arg(h.measured_rate_hz, 0, 'f', 1).arg(h.nominal_rate_hz, 0, 'f', 0));
+  t += row(QStringLiteral("samples"), count(h.samples));
+  t += row(QStringLiteral("lost packets"), count(h.lost_packets));
+  t += row(QStringLiteral("checksum failures"), count(h.checksum_failures));
+  t += row(QStringLiteral("resyncs"), count(h.resyncs));
+  t += row(QStringLiteral("timestamp anomalies"), count(h.timestamp_anomalies));
+  t += row(QStringLiteral("link losses"), count(h.link_losses));
   t += QStringLiteral("</table>");
-  if (!h.message.empty())
-    t += QStringLiteral("<i>%1</i>").arg(QString::fromStdString(h.message).toHtmlEscaped());
   health_->setText(t);
+  // The last event on one elided line (the whole text in its tooltip): a long link-lost message must
+  // not widen the dock and push Disconnect and the counters out of view.
+  message_->setText(QString::fromStdString(h.message));
 }
 
 void SourcePanel::setReplaySpan(double start_s, double end_s) {

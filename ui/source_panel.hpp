@@ -17,6 +17,8 @@ class QSlider;
 
 namespace sd::ui {
 
+class ElidedLabel;
+
 class SourcePanel : public QWidget {
   Q_OBJECT
  public:
@@ -43,6 +45,7 @@ class SourcePanel : public QWidget {
   QComboBox* speedBox() const { return speed_; }
   QSlider* seekSlider() const { return seek_; }
   QLabel* healthLabel() const { return health_; }
+  QLabel* messageLabel() const;
   QPushButton* connectButton() const { return connect_; }
   QPushButton* disconnectButton() const { return disconnect_; }
   QPushButton* emulatorButton() const { return emulator_; }
@@ -78,6 +81,7 @@ class SourcePanel : public QWidget {
   QLabel* seek_label_;
   QLabel* state_;
   QLabel* health_;
+  ElidedLabel* message_;
   double span_start_s_ = 0.0;
   double span_end_s_ = 0.0;
   live::LinkState state_value_ = live::LinkState::Idle;

@@ -20,6 +20,7 @@
 #include "core/io/export_track.hpp"
 #include "core/io/reader_factory.hpp"
 #include "core/io/run_format.hpp"
+#include "core/io/run_journal.hpp"
 #include "core/io/run_reader.hpp"
 #include "core/nav/units.hpp"
 #include "core/pipeline/pipeline.hpp"
@@ -56,15 +57,18 @@ outputs:
   --kml FILE, --gpx FILE  the track (one point per 0.1 s) with the annotations as placemarks/waypoints
 
 options:
+A run folder is processed as the window showed it: the start, calibration, aiding and detector
+settings and annotations the operator entered (journal.jsonl, docs/run-format.md) are the defaults.
+
   --from T0, --to T1   only rows with device time_s in [T0, T1] s (the whole run is still processed)
   --columns LIST       comma-separated column names from the list above, in the order wanted
-  --init-lla LAT,LON,H start position, degrees and metres (default: the run's "initial"; required
-                       for a file)
+  --init-lla LAT,LON,H start position, degrees and metres (default: the run's journal, else its
+                       run.json "initial"; required for a file)
   --init-vel VN,VE,VD  start velocity NED, m/s (default: the run's, else 0,0,0)
   --init-rpy R,P,Y     start attitude, degrees (default: the run's, else 0,0,0)
   --gravity MODEL      wgs84 (default) or seed
   --height-hold        hold the start height
-  --aiding MODE        none (default), zupt or zupt+nhc
+  --aiding MODE        none, zupt or zupt+nhc (default: the run's journal, else none)
   --smooth             with aiding: RTS smoothing over the whole run before writing
   --imu PRESET         with aiding: noise figures of a preset (default: measured from the still start)
   --rest-capture-s S   length of the still start (default 5)
@@ -131,9 +135,6 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     options.strapdown.gravity = *m;
   }
   options.strapdown.height_hold = args.flag("height-hold");
-  const bool smooth = aidingOptionsFrom(args, options);
-  const bool aided = options.aiding != AidingMode::None;
-  const std::string aiding_name = args.value("aiding").value_or("none");
   ReaderOptions ro = readerOptionsFrom(args);
   ro.columns = args.value("input-columns").value_or("");
 
@@ -146,10 +147,17 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     return kExitInput;
   }
   const std::string meta_path = input + "/" + run_files::kMetadata;
-  if (is_run && !readRunJson(meta_path, meta, error)) {
+  // The journal (what the operator entered in the window) gives the defaults; options given here win.
+  SessionJournal journal;
+  if (is_run && !readRunSession(input, meta, journal, error)) {
     io.err << "strapdown export: " << error << '\n';
     return kExitInput;
   }
+  for (const auto& p : journal.problems) io.err << "strapdown export: " << input << "/" << p << '\n';
+  applyJournal(journal, options);
+  const bool smooth = aidingOptionsFrom(args, options);
+  const bool aided = options.aiding != AidingMode::None;
+  const std::string aiding_name = aidingModeName(options.aiding);
   InitialStateDeg init;
   const double meta_lla[3] = {meta.lat_deg, meta.lon_deg, meta.height_m};
   const double meta_rpy[3] = {meta.roll_deg, meta.pitch_deg, meta.yaw_deg};
@@ -235,7 +243,12 @@ int runExport(const std::vector<std::string>& argv, Io io) {
       "initial.lat_deg,lon_deg,height_m = " + num(lla[0]) + ", " + num(lla[1]) + ", " + num(lla[2]),
       "initial.vel_n_m_s = " + num(vel[0]) + ", " + num(vel[1]) + ", " + num(vel[2]),
       "initial.roll_deg,pitch_deg,yaw_deg = " + num(rpy[0]) + ", " + num(rpy[1]) + ", " + num(rpy[2]),
-      "calibration applied by export: none (gyro and accel biases estimated by the filter when aided)",
+      "calibration.gyro_bias_rad_s = " + num(options.gyro_bias_rad_s.x()) + ", " + num(options.gyro_bias_rad_s.y()) +
+          ", " + num(options.gyro_bias_rad_s.z()) + " (subtracted from every sample" +
+          (journal.calibration_applied ? ", from the run's journal)" : ")"),
+      "calibration.accel_bias_m_s2 = " + num(options.accel_bias_m_s2.x()) + ", " + num(options.accel_bias_m_s2.y()) +
+          ", " + num(options.accel_bias_m_s2.z()),
+      "yaw convention: heading from north, clockwise positive (NED, body FRD), degrees in [0, 360)",
       "units: SI and degrees as named; body FRD, navigation NED; accel is specific force; flags 0/1; "
       "detector statistic and threshold dimensionless; event = annotation labels"};
   if (is_run) {
@@ -252,8 +265,14 @@ int runExport(const std::vector<std::string>& argv, Io io) {
 
   if (const auto json = args.value("json")) {
     bool ok = true;
-    if (is_run) {
+    if (is_run && !journal.present) {
       ok = copyFile(meta_path, *json, error);
+    } else if (is_run) {
+      // run.json with the journal folded in: what the session ended with, not only what it began with.
+      std::ofstream out(*json, std::ios::binary);
+      out << jsonToText(meta.root) << '\n';
+      out.flush();
+      if (!out) ok = false, error = *json + ": cannot write";
     } else {
       std::ofstream out(*json, std::ios::binary);
       out << "{\n  \"format\": \"strapdown-export\",\n  \"software_version\": \"" << STRAPDOWN_VERSION

@@ -11,6 +11,8 @@
 #include "app/cli/input_options.hpp"
 #include "core/io/nav_csv_writer.hpp"
 #include "core/io/reader_factory.hpp"
+#include "core/io/run_format.hpp"
+#include "core/io/run_journal.hpp"
 #include "core/nav/units.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/sim/noise_figures.hpp"
@@ -20,13 +22,19 @@ namespace sd::cli {
 
 namespace {
 const char* kHelp = R"(usage: strapdown process INPUT --init-lla LAT,LON,H [options]
+       strapdown process RUN [options]
 
 Runs the strapdown pipeline over a recorded IMU file and writes one CSV row per sample (plus the
 initial state as the first row):
   time_s,lat_deg,lon_deg,height_m,vel_n_m_s,vel_e_m_s,vel_d_m_s,roll_deg,pitch_deg,yaw_deg
 
+A run folder is processed as the window showed it: its journal (journal.jsonl: the start, calibration,
+aiding and detector settings the operator entered; docs/run-format.md), else its run.json "initial",
+gives the defaults; the options below override them.
+
 options:
-  --init-lla LAT,LON,H start position: degrees, degrees, metres above the WGS-84 ellipsoid (required)
+  --init-lla LAT,LON,H start position: degrees, degrees, metres above the WGS-84 ellipsoid (required
+                       for a file; a run folder's own start is the default)
   --init-vel VN,VE,VD  start velocity in NED, m/s (default 0,0,0)
   --init-rpy R,P,Y     start roll, pitch, yaw in degrees (default 0,0,0)
   --output FILE        solution CSV ('-' for stdout); without it only the summary is printed
@@ -89,7 +97,31 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   const std::string input = args.positional()[0];
 
   PipelineOptions options;
-  const InitialStateDeg init = initialStateFrom(args, {}, "missing required option --init-lla");
+  InitialStateDeg defaults;
+  std::string missing_lla = "missing required option --init-lla";
+  if (isRunFolder(input)) {
+    RunJsonContent meta;
+    SessionJournal journal;
+    std::string error;
+    if (!readRunSession(input, meta, journal, error)) {
+      io.err << "strapdown process: " << error << '\n';
+      return kExitInput;
+    }
+    for (const auto& p : journal.problems) io.err << "strapdown process: " << input << "/" << p << '\n';
+    applyJournal(journal, options);
+    if (meta.has_initial) {
+      missing_lla.clear();
+      const double lla[3] = {meta.lat_deg, meta.lon_deg, meta.height_m}, rpy[3] = {meta.roll_deg, meta.pitch_deg, meta.yaw_deg};
+      for (int k = 0; k < 3; ++k) {
+        defaults.lla[k] = lla[k];
+        defaults.vel[k] = meta.vel_n_m_s[k];
+        defaults.rpy[k] = rpy[k];
+      }
+    } else {
+      missing_lla = "--init-lla is needed: " + input + " records no start position";
+    }
+  }
+  const InitialStateDeg init = initialStateFrom(args, defaults, missing_lla);
   applyInitialState(init, options.initial);
   if (const auto g = args.value("gravity")) {
     const auto m = gravityModelFromString(*g);

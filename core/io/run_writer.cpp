@@ -1,5 +1,7 @@
 #include "core/io/run_writer.hpp"
 
+#include "core/io/run_journal.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -26,12 +28,22 @@ char* putInt(char* p, char* end, Int v) {
   return std::to_chars(p, end, v).ptr;
 }
 
+// The window opens the run's journal before the recorder starts (so nothing the operator enters
+// at Connect can be lost); a folder holding only that is a new run, not one to protect.
+bool holdsOnlyJournal(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.path().filename() != run_files::kJournal) return false;
+  }
+  return !ec;
+}
+
 }  // namespace
 
 RunWriter::RunWriter(const std::string& dir, RunMetadata metadata) : dir_(dir), metadata_(std::move(metadata)) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::exists(dir_, ec) && !(fs::is_directory(dir_, ec) && fs::is_empty(dir_, ec))) {
+  if (fs::exists(dir_, ec) && !(fs::is_directory(dir_, ec) && holdsOnlyJournal(dir_))) {
     error_ = dir_ + ": already exists and is not an empty folder (a run is never overwritten)";
     return;
   }

@@ -13,3 +13,14 @@ add_dependencies(test_panels strapdown)
 target_link_libraries(test_source PRIVATE util)
 target_compile_definitions(test_source PRIVATE STRAPDOWN_CLI_PATH="$<TARGET_FILE:strapdown>")
 add_dependencies(test_source strapdown)
+# Issue 16 items 2-4 (run journal, inputs, menus) and the kill -9 proof against `strapdown emulate`;
+# its own main() also runs the application under test as a child process.
+add_executable(test_journal_window ${CMAKE_CURRENT_LIST_DIR}/test_journal_window.cpp)
+target_link_libraries(test_journal_window PRIVATE strapdown_ui Qt6::Test)
+set_target_properties(test_journal_window PROPERTIES AUTOMOC ON)
+strapdown_warnings(test_journal_window)
+target_compile_definitions(test_journal_window PRIVATE STRAPDOWN_CLI_PATH="$<TARGET_FILE:strapdown>"
+                           STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_journal_window strapdown)
+add_test(NAME ui.test_journal_window COMMAND test_journal_window)
+set_tests_properties(ui.test_journal_window PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 180)

@@ -362,14 +362,19 @@ void TimePlot::updateReadout() {
   double t = cursor_t_;
   bool have_t = cursor_visible_;
   for (const auto& b : series_) {
-    if (!b.spec.readout || b.spec.history->empty()) continue;
+    if (!b.spec.readout) continue;
     const History& h = *b.spec.history;
-    if (!have_t) {
-      t = h.time().back();
-      have_t = true;
+    // "-" until there is a value: no data yet, or a channel not defined there (NaN: the detector's
+    // statistic and threshold during the still start, the 1-sigma without aiding).
+    QString value = QStringLiteral("-");
+    if (!h.empty()) {
+      if (!have_t) {
+        t = h.time().back();
+        have_t = true;
+      }
+      const float v = h.channel(b.spec.channel)[h.nearest(t)];
+      if (std::isfinite(v)) value = QString::number(static_cast<double>(v), 'f', 2);
     }
-    const float v = h.channel(b.spec.channel)[h.nearest(t)];
-    const QString value = QString::number(static_cast<double>(v), 'f', 2);
     parts.push_back({b.spec.color, b.spec.name + QLatin1Char(' ') + value + QStringLiteral("    ")});
     plain += b.spec.name + QLatin1Char(' ') + value + QLatin1Char(' ');
   }
