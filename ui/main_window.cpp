@@ -186,13 +186,20 @@ void MainWindow::openFile(const QString& path) {
     if (isRunFolder(path.toStdString())) {
       restoreRunSession(path);
     } else if (const auto start = headerStart(path)) {
-      panel_->setInitialPosition(start->lat_deg, start->lon_deg, start->height_m);
-      if (start->has_attitude) panel_->setInitialAttitude(start->roll_deg, start->pitch_deg, start->yaw_deg);
-      statusBar()->showMessage(QStringLiteral("start position from the file's header: %1, %2 deg, %3 m")
-                                   .arg(start->lat_deg, 0, 'f', 6)
-                                   .arg(start->lon_deg, 0, 'f', 6)
-                                   .arg(start->height_m, 0, 'f', 1),
-                               6000);
+      // Used unless a start was entered already (typed, or given to strapdown-studio --init-lla).
+      const auto o = panel_->options();
+      const bool entered = !o || o->initial.lat_rad != 0.0 || o->initial.lon_rad != 0.0 || o->initial.height_m != 0.0;
+      const QString where = QStringLiteral("%1, %2 deg, %3 m")
+                                .arg(start->lat_deg, 0, 'f', 6)
+                                .arg(start->lon_deg, 0, 'f', 6)
+                                .arg(start->height_m, 0, 'f', 1);
+      if (!entered) {
+        panel_->setInitialPosition(start->lat_deg, start->lon_deg, start->height_m);
+        if (start->has_attitude) panel_->setInitialAttitude(start->roll_deg, start->pitch_deg, start->yaw_deg);
+        statusBar()->showMessage(QStringLiteral("start position from the file's header: ") + where, 6000);
+      } else {
+        statusBar()->showMessage(QStringLiteral("the file's header gives the start %1; Settings keep the start entered").arg(where), 6000);
+      }
     }
   }
   path_ = path;

@@ -37,7 +37,7 @@ JournalEntry annotation(const char* kind, int id, double start, double end, cons
 
 // "final        lat 45.000000123 deg  lon ..." and "attitude     roll .. pitch .. yaw Y deg".
 struct Summary {
-  double lat = NAN, lon = NAN, yaw = NAN;
+  double lat = NAN, lon = NAN, roll = NAN, pitch = NAN, yaw = NAN;
 };
 Summary summaryOf(const std::string& out) {
   Summary s;
@@ -46,7 +46,11 @@ Summary summaryOf(const std::string& out) {
     s.lat = std::stod(m[1]);
     s.lon = std::stod(m[2]);
   }
-  if (std::regex_search(out, m, std::regex(R"(yaw ([-0-9.]+) deg\n)"))) s.yaw = std::stod(m[1]);
+  if (std::regex_search(out, m, std::regex(R"(roll ([-0-9.]+)\s+pitch ([-0-9.]+)\s+yaw ([-0-9.]+) deg\n)"))) {
+    s.roll = std::stod(m[1]);
+    s.pitch = std::stod(m[2]);
+    s.yaw = std::stod(m[3]);
+  }
   return s;
 }
 
@@ -179,22 +183,24 @@ TEST_F(JournaledRun, ProcessStartsWhereTheOperatorSaid) {
   const auto r = test::runCli({"process", dir_});
   ASSERT_EQ(r.code, 0) << r.err;
   const Summary s = summaryOf(r.out);
-  // 29 s of a 1 m push with IMU300CC errors, unaided: metres of drift at most, i.e. < 1e-3 deg.
-  EXPECT_NEAR(s.lat, 45.5, 1e-3) << r.out;
-  EXPECT_NEAR(s.lon, 7.25, 1e-3) << r.out;
+  // 29 s unaided with IMU300CC errors drifts about 0.55 km from the start (0.005 deg); the start is
+  // the journal's 45.5 N 7.25 E, not run.json's 40.75 N -89.67 E (5 deg and 97 deg away).
+  EXPECT_NEAR(s.lat, 45.5, 0.01) << r.out;
+  EXPECT_NEAR(s.lon, 7.25, 0.01) << r.out;
   // Identical to giving the same start on the command line.
   const auto explicit_start = test::runCli({"process", dir_, "--init-lla", "45.5,7.25,300", "--init-rpy", "0,0,30"});
   ASSERT_EQ(explicit_start.code, 0) << explicit_start.err;
   EXPECT_EQ(r.out, explicit_start.out);
   // An option given wins over the journal.
   const auto other = test::runCli({"process", dir_, "--init-lla", "40,-89,250"});
-  EXPECT_NEAR(summaryOf(other.out).lat, 40.0, 1e-3) << other.out;
+  EXPECT_NEAR(summaryOf(other.out).lat, 40.0, 0.01) << other.out;
 }
 
 TEST_F(JournaledRun, AppliedGyroBiasTurnsTheHeadingByBiasTimesDuration) {
   // A copy of the run with a journaled z gyro bias of 0.01 deg/s: subtracting it for the 29 s turns
-  // the unaided heading by -0.29 deg against the same run without it (earth rate and the errors are
-  // the same in both, so they cancel in the difference; the push is straight, so no coning).
+  // the unaided heading against the same run without it by -b T cos(roll) / cos(pitch) (the Euler
+  // rate of a body z rate; the errors are the same in both runs and cancel in the difference). The
+  // unaided tilt grows from 0 to ~12 / -15 deg over the run, so the factor goes from 1 to 1.013.
   const std::string copy = test::scratchPath("journal_run_bias");
   std::filesystem::copy(dir_, copy, std::filesystem::copy_options::recursive);
   const double b_deg_s = 0.01;
@@ -211,8 +217,11 @@ TEST_F(JournaledRun, AppliedGyroBiasTurnsTheHeadingByBiasTimesDuration) {
   double dyaw = summaryOf(biased.out).yaw - summaryOf(base.out).yaw;
   if (dyaw > 180.0) dyaw -= 360.0;
   if (dyaw < -180.0) dyaw += 360.0;
-  // Printed to 1e-3 deg; the run lasts 29 s to within a sample (5 ms): 5e-5 deg.
-  EXPECT_NEAR(dyaw, -b_deg_s * duration_s, 2e-3) << base.out << biased.out;
+  const Summary f = summaryOf(base.out);
+  const double tilt = std::cos(units::degToRad(f.roll)) / std::cos(units::degToRad(f.pitch));
+  // Between the untilted and the final-tilt factor, plus 1e-3 deg for the two printed yaws (3 decimals).
+  EXPECT_LE(dyaw, -b_deg_s * duration_s * std::min(1.0, tilt) + 1e-3) << base.out << biased.out;
+  EXPECT_GE(dyaw, -b_deg_s * duration_s * std::max(1.0, tilt) - 1e-3) << base.out << biased.out;
 }
 
 TEST_F(JournaledRun, ExportCarriesTheJournalsStartAnnotationsAndKml) {
