@@ -21,6 +21,8 @@ class QSpinBox;
 
 namespace sd::ui {
 
+class ElidedLabel;
+
 class SourcePanel : public QWidget {
   Q_OBJECT
  public:
@@ -53,6 +55,7 @@ class SourcePanel : public QWidget {
   QLineEdit* columnsEdit() const { return columns_; }
   QSlider* seekSlider() const { return seek_; }
   QLabel* healthLabel() const { return health_; }
+  QLabel* messageLabel() const;
   QPushButton* connectButton() const { return connect_; }
   QPushButton* disconnectButton() const { return disconnect_; }
   QPushButton* emulatorButton() const { return emulator_; }
@@ -95,6 +98,7 @@ class SourcePanel : public QWidget {
   QLabel* seek_label_;
   QLabel* state_;
   QLabel* health_;
+  ElidedLabel* message_;
   double span_start_s_ = 0.0;
   double span_end_s_ = 0.0;
   live::LinkState state_value_ = live::LinkState::Idle;
