@@ -317,7 +317,7 @@ JsonValue jsonVector(const Eigen::Vector3d& v) {
   for (int k = 0; k < 3; ++k) j.items.push_back(jsonNumberValue(v[k]));
   return j;
 }
-JsonValue jsonObject(std::vector<std::pair<std::string, JsonValue>> members) {
+JsonValue jsonObject(std::vector<JsonMember> members) {
   JsonValue j;
   j.type = JsonValue::Type::Object;
   j.members = std::move(members);
@@ -360,7 +360,7 @@ bool readRunSession(const std::string& dir, RunJsonContent& meta, SessionJournal
                           {"source", jsonTextValue("journal")}}));
   }
   if (journal.calibration_applied || !journal.captures.empty()) {
-    std::vector<std::pair<std::string, JsonValue>> cal;
+    std::vector<JsonMember> cal;
     if (journal.calibration_applied) {
       cal.emplace_back("applied_gyro_bias_rad_s", jsonVector(journal.calibration_applied->first));
       cal.emplace_back("applied_accel_bias_m_s2", jsonVector(journal.calibration_applied->second));
@@ -379,7 +379,7 @@ bool readRunSession(const std::string& dir, RunJsonContent& meta, SessionJournal
   }
   if (journal.detector) {
     const JournalDetector& d = *journal.detector;
-    std::vector<std::pair<std::string, JsonValue>> t = {
+    std::vector<JsonMember> t = {
         {"detector", jsonTextValue(std::string(toString(d.kind)))},
         {"window_samples", jsonNumberValue(d.window)},
         {"multiplier", jsonNumberValue(d.multiplier)},
