@@ -168,10 +168,8 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
   std::signal(SIGTERM, old_term);
 
   RunInfo info = inspectRun(request.record_dir);
-  if (!error.isEmpty() && !got_samples && removeEmptyRun(request.record_dir, folder_existed)) {
-    io.err << "strapdown record: " << request.record_dir << ": nothing was recorded; the empty run was removed\n";
-    info = RunInfo{};
-  }
+  const bool removed = !error.isEmpty() && !got_samples && removeEmptyRun(request.record_dir, folder_existed);
+  if (removed) info = RunInfo{};
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "run          %s (%s)\nsamples      %llu\nlost         %llu packets, %llu checksum failures, "
@@ -182,6 +180,7 @@ int runRecord(const std::vector<std::string>& argv, Io io) {
                 static_cast<unsigned long long>(last.link_losses));
   if (!error.isEmpty()) {
     io.err << "strapdown record: " << error.toStdString() << '\n';
+    if (removed) io.err << "strapdown record: " << request.record_dir << ": nothing was recorded; the empty run was removed\n";
     if (info.valid) io.out << buf;
     const bool write_failure = error.startsWith(QStringLiteral("recording failed")) ||
                                error.contains(QStringLiteral("cannot create folder")) ||

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <filesystem>
+
 #include <QProcess>
 
 #include "core/io/run_reader.hpp"
@@ -109,9 +111,15 @@ TEST(Record, SigkillLosesAtMostOneSecondAndTheRunRecovers) {
 
 TEST(Record, AbsentPortExitsWithDeviceFailure) {
   QObject parent;
-  QProcess* p = startRecord(test::scratchPath("rec-no-port"), test::scratchPath("rec_run_none"), &parent);
+  const std::string run = test::scratchPath("rec_run_none");
+  QProcess* p = startRecord(test::scratchPath("rec-no-port"), run, &parent);
   ASSERT_TRUE(p->waitForFinished(5000));
   EXPECT_EQ(p->exitCode(), 3);
+  // No empty run is left behind, so the retry with the same name can start (issue 19).
+  EXPECT_FALSE(std::filesystem::exists(run));
+  QProcess* retry = startRecord(test::scratchPath("rec-no-port"), run, &parent);
+  ASSERT_TRUE(retry->waitForFinished(5000));
+  EXPECT_EQ(retry->exitCode(), 3);  // a device failure again, not 1 "already exists"
 }
 
 TEST(Record, UnwritableOutputExitsWithInputFailure) {

@@ -141,11 +141,12 @@ TEST(PdfReport, UnwritableOutputsAreReported) {
   const std::string run = test::writeSimulatedRun("report_run_bad");
   auto r = test::runCli({"export", run, "--pdf", "/nonexistent-dir/x.pdf"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("/nonexistent-dir/x.pdf: cannot open for writing"), std::string::npos) << r.err;
+  // Refused before the run is processed (docs/cli.md, "Outputs").
+  EXPECT_NE(r.err.find("--pdf /nonexistent-dir/x.pdf: no such directory /nonexistent-dir"), std::string::npos) << r.err;
   const std::string file = test::writeFile("not_a_dir", "x");
   r = test::runCli({"export", run, "--png", file + "/plots"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find(file + "/plots: cannot create the folder"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--png " + file + "/plots: " + file + " is not a directory"), std::string::npos) << r.err;
 }
 
 TEST(PdfReport, PlainFileWithoutRunMetadata) {
