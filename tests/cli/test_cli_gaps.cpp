@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tests/cli_test_util.hpp"
+#include "tests/test_util.hpp"
 
 using namespace sd;
 
