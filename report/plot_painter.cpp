@@ -365,8 +365,8 @@ void paintFigure(QPainter& p, const QRectF& rect, const ReportData& data, Figure
       spec.lines = {{QStringLiteral("roll"), kBlue, &s.time_s, &s.roll_deg, 180.0, false},
                     {QStringLiteral("pitch"), kRed, &s.time_s, &s.pitch_deg, 0.0, false}};
       paintPlot(p, top, spec, pt);
-      // One yaw convention in every output (CSV, this report, the window): heading from north, clockwise
-      // positive (body FRD in NED), in [0, 360) deg. A cart heading north crosses 0/360; the line is
+      // The yaw convention of the CSV too: heading from north, clockwise positive (body FRD in NED), in
+      // [0, 360) deg. A cart heading north crosses 0/360; the line is
       // broken there rather than drawn across the plot.
       spec.title = QStringLiteral("Attitude: yaw (heading from north, clockwise, 0..360 deg)");
       spec.y_label = QStringLiteral("yaw [deg]");

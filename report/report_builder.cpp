@@ -69,7 +69,7 @@ ReportData buildReportData(const ReportInputs& in, ReportCollector& collector) {
                            fixed(opt.initial.height_m, 3) + " m; roll " + fixed(a0.roll, 3) +
                            ", pitch " + fixed(a0.pitch, 3) + ", yaw " + fixed(a0.yaw, 3) + " deg");
   sum("yaw convention", "heading from north, clockwise positive (body FRD in NED), 0..360 deg, as in the CSV "
-                        "and the window");
+                        "(the window's plot unwraps it through north)");
   if (std::isfinite(in.from_s) || std::isfinite(in.to_s)) {
     sum("rows exported", "device time in [" + g6(in.from_s) + ", " + g6(in.to_s) + "] s");
   }

@@ -35,8 +35,7 @@ void MainWindow::buildPlots() {
   rp->addSeries({QStringLiteral("roll"), nav, S::kRoll, kRed});
   rp->addSeries({QStringLiteral("pitch"), nav, S::kPitch, kGreen});
   rp->setMinimumYSpan(0.5);
-  auto* yaw = plot(QStringLiteral("yaw: heading from north, clockwise, 0..360 [deg]; the trace goes on past 360 through north"),
-                   QStringLiteral("deg"));
+  auto* yaw = plot(QStringLiteral("yaw, unwrapped [deg]"), QStringLiteral("deg"));
   yaw->addSeries({QStringLiteral("yaw"), nav, S::kYaw, kBlue});
   yaw->setMinimumYSpan(1.0);
   auto* vel = plot(QStringLiteral("velocity [m/s]"), QStringLiteral("m/s"));
