@@ -10,7 +10,8 @@ seconds="${1:-30}"
 jobs="${FUZZ_BUILD_JOBS:-2}"
 command -v clang++ >/dev/null || { echo "fuzz-smoke: clang++ not found (scripts/setup-deps.sh installs it)" >&2; exit 1; }
 cmake --preset fuzz >/dev/null
-targets=(fuzz_dmu_decoder fuzz_reader_dmu fuzz_reader_gyroview fuzz_reader_csv fuzz_reader_increments fuzz_reader_auto)
+targets=(fuzz_dmu_decoder fuzz_reader_dmu fuzz_reader_gyroview fuzz_reader_csv fuzz_reader_increments fuzz_reader_auto
+         fuzz_text_stream fuzz_vectornav_sentence)
 cmake --build --preset fuzz -j "$jobs" --target "${targets[@]}"
 export ASAN_SYMBOLIZER_PATH="${ASAN_SYMBOLIZER_PATH:-$(command -v llvm-symbolizer || command -v llvm-symbolizer-14 || true)}"
 work="build/fuzz/smoke"
