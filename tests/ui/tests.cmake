@@ -34,3 +34,9 @@ target_compile_definitions(test_journal_window PRIVATE STRAPDOWN_CLI_PATH="$<TAR
 add_dependencies(test_journal_window strapdown)
 add_test(NAME ui.test_journal_window COMMAND test_journal_window)
 set_tests_properties(ui.test_journal_window PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 180)
+# test_run_recovery: the window's offer to recover an interrupted run (issue 19).
+add_executable(test_run_recovery ${CMAKE_CURRENT_LIST_DIR}/test_run_recovery.cpp)
+target_link_libraries(test_run_recovery PRIVATE strapdown_ui Qt6::Test)
+strapdown_warnings(test_run_recovery)
+add_test(NAME ui.test_run_recovery COMMAND test_run_recovery)
+set_tests_properties(ui.test_run_recovery PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 120)
