@@ -173,3 +173,67 @@ TEST(ReportBuilder, ReportFromSamplesForTheWindow) {
   EXPECT_TRUE(writePdfReport(d, QString::fromStdString(::testing::TempDir() + "session.pdf"), &qerror))
       << qerror.toStdString();
 }
+
+TEST(ReportCollector, AGapIsListedAndAddsNoDistance) {
+  // 1 m north over 2 s, 4 s without samples, then a further 1 m: 2 m travelled, not the jump.
+  NavState start;
+  start.lat_rad = units::degToRad(45.0);
+  ReportCollector c(start);
+  for (int k = 0; k <= 200; ++k) {
+    PipelineOutput o;
+    o.nav = start;
+    o.nav.time_s = 0.01 * k + (k > 100 ? 4.0 : 0.0);
+    const double north_m = k <= 100 ? 0.01 * k : 5.0 + 0.01 * (k - 100);  // 4 m across the gap
+    o.nav.lat_rad = geodeticFromNed({north_m, 0.0, 0.0}, start.position()).lat_rad;
+    if (k == 101) o.gap_before_s = 4.0;
+    c.add(o);
+  }
+  EXPECT_NEAR(c.distance_m(), 1.99, 1e-6);  // 199 steps of 1 cm; the 4 m across the gap is unknown path
+  ReportData d;
+  c.finish(d, false);
+  ASSERT_EQ(d.series.gaps.size(), 1u);
+  EXPECT_DOUBLE_EQ(d.series.gaps[0].first, 1.0);
+  EXPECT_DOUBLE_EQ(d.series.gaps[0].second, 5.01);
+  bool listed = false;
+  for (const auto& kv : d.summary) listed = listed || (kv.key == "link gaps" && kv.value.rfind("1, 4.010 s", 0) == 0);
+  EXPECT_TRUE(listed);
+}
+
+TEST(PlotPainter, AGapIsShadedAndNoLineCrossesIt) {
+  GuiAppScope gui;
+  ASSERT_TRUE(gui.ok());
+  ReportData d;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.01 * k;
+    if (t > 3.0 && t < 7.0) continue;
+    d.series.time_s.push_back(t);
+    d.series.vel_n_m_s.push_back(t < 5.0 ? 0.0 : 1.0);  // a jump across the gap: a line would be diagonal
+    d.series.vel_e_m_s.push_back(0.5);
+    d.series.vel_d_m_s.push_back(-0.5);
+  }
+  d.series.gaps = {{3.0, 7.0}};
+  QImage img(1200, 500, QImage::Format_RGB32);
+  img.fill(Qt::white);
+  {
+    QPainter p(&img);
+    paintFigure(p, QRectF(0, 0, 1200, 500), d, Figure::Velocity, 2.0);
+  }
+  // Saturated (line-coloured) pixels per column, and grey ones.
+  std::vector<int> lines(static_cast<std::size_t>(img.width()), 0), grey(lines.size(), 0);
+  for (int y = 0; y < img.height(); ++y) {
+    for (int x = 0; x < img.width(); ++x) {
+      const QColor c = QColor(img.pixel(x, y));
+      if (c.hsvSaturation() > 120 && c.value() > 60) ++lines[static_cast<std::size_t>(x)];
+      if (c.hsvSaturation() < 20 && c.value() > 150 && c.value() < 235) ++grey[static_cast<std::size_t>(x)];
+    }
+  }
+  // The plot spans ~0..10 s over most of the 1200 px: columns near 5 s lie inside the gap, ~2 and
+  // ~8.5 s outside. The legend sits in a corner, away from the middle.
+  const auto at = [&](double frac) { return static_cast<std::size_t>(frac * img.width()); };
+  int inside_lines = 0, inside_grey = 0, outside_lines = 0;
+  for (std::size_t x = at(0.47); x < at(0.53); ++x) inside_lines += lines[x], inside_grey += grey[x];
+  for (std::size_t x = at(0.2); x < at(0.26); ++x) outside_lines += lines[x];
+  EXPECT_EQ(inside_lines, 0);
+  EXPECT_GT(inside_grey, 100 * static_cast<int>(at(0.53) - at(0.47)));
+  EXPECT_GT(outside_lines, 3 * static_cast<int>(at(0.26) - at(0.2)));
+}
