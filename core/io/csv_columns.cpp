@@ -215,6 +215,8 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
       const std::string rest = base.substr(from);
       for (const Stem& st : kStems) {
         int axis = 0;
+        // A time must be named as one: "host_time_s" is another clock, "GPS time" too.
+        if (from > 0 && st.q == Quantity::Time) continue;
         if (!matchStem(rest, st, axis, suffix)) continue;
         // A suffix must be a unit of that quantity ("rate_x_foo" is not a rate).
         if (!suffix.empty() && !unitFactor(st.q, suffix, g_m_s2) && st.q != Quantity::Temperature &&

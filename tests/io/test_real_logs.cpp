@@ -55,6 +55,17 @@ TEST(RealLogs, TwoRowHeaderNamesAreCombined) {
   EXPECT_EQ(headerNames({"x,y,z", "a,b,c"}), (std::vector<std::string>{"a", "b", "c"}));
   EXPECT_EQ(headerNames({"My log 2024", "time_s,gx,gy"}), (std::vector<std::string>{"time_s", "gx", "gy"}));
   EXPECT_EQ(splitHeader("a;b;c;"), (std::vector<std::string>{"a", "b", "c"}));
+  // Leading words dropped for sensor columns, never for a time (another clock) or a changed meaning.
+  ColumnMap map;
+  std::string why;
+  ASSERT_TRUE(mapColumns({"host_time_s", "time_s", "IMU Gyroscope X", "gyro_y", "gyro_z", "Free Acc X", "ax", "ay",
+                          "az"},
+                         UnitOverrides{}, 9.80665, map, why))
+      << why;
+  EXPECT_EQ(map.time, 1);
+  EXPECT_EQ(map.angular[0], 2);
+  EXPECT_EQ(map.linear[0], 6);
+  EXPECT_EQ(map.ignored, (std::vector<std::string>{"host_time_s", "Free Acc X"}));
 }
 
 TEST(RealLogs, RepoImuExcerptIsReadAsPublished) {
