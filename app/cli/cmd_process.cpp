@@ -9,9 +9,12 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/initial_state_options.hpp"
 #include "app/cli/input_options.hpp"
+#include "app/cli/mount_options.hpp"
 #include "app/cli/output_check.hpp"
 #include "core/io/nav_csv_writer.hpp"
 #include "core/io/reader_factory.hpp"
+#include "core/io/run_format.hpp"
+#include "core/io/run_journal.hpp"
 #include "core/nav/units.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/sim/noise_figures.hpp"
@@ -21,15 +24,21 @@ namespace sd::cli {
 
 namespace {
 const char* kHelp = R"(usage: strapdown process INPUT --init-lla LAT,LON,H [options]
+       strapdown process RUN [options]
 
 Runs the strapdown pipeline over a recorded IMU file and writes one CSV row per sample (plus the
 initial state as the first row):
   time_s,lat_deg,lon_deg,height_m,vel_n_m_s,vel_e_m_s,vel_d_m_s,roll_deg,pitch_deg,yaw_deg
 
+A run folder is processed as the window showed it: its journal (journal.jsonl: the start, calibration,
+aiding and detector settings the operator entered; docs/run-format.md), else its run.json "initial",
+gives the defaults; the options below override them.
+
 options:
-  --init-lla LAT,LON,H start position: degrees, degrees, metres above the WGS-84 ellipsoid (required)
+  --init-lla LAT,LON,H start position: degrees, degrees, metres above the WGS-84 ellipsoid (required
+                       for a file; a run folder's own start is the default)
   --init-vel VN,VE,VD  start velocity in NED, m/s (default 0,0,0)
-  --init-rpy R,P,Y     start roll, pitch, yaw in degrees (default 0,0,0)
+  --init-rpy R,P,Y     start roll, pitch, yaw in degrees (default 0,0,0; the vehicle's with a mount)
   --output FILE        solution CSV ('-' for stdout); without it only the summary is printed
   --gravity MODEL      wgs84 (Somigliana with height term, default) or seed (the 2003 report's formula)
   --method NAME        exact (coning/sculling, default) or seed (first-order DCM update)
@@ -40,7 +49,7 @@ options:
   --imu PRESET         with aiding: noise figures of a simulator preset (imu300cc, adis16488, ideal);
                        default: measured from the first rest-capture-s seconds, which must be still
   --rest-capture-s S   length of the still start used for noise figures and thresholds (default 5)
-
+%MOUNT%
 With aiding the output adds the columns
   stationary,zupt,statistic,threshold,sigma_n_m,sigma_e_m,sigma_d_m,sigma_yaw_deg,corr_ne
   (corr_ne: correlation of the north and east errors, for the horizontal error ellipse)
@@ -55,6 +64,12 @@ exit codes: 0 done, 1 unreadable input (or --on-error stop hit), unwritable outp
 is an input (nothing is written then), 2 usage error
 (missing or bad option, unknown format).
 )";
+
+std::string processHelp() {
+  std::string h = kHelp;
+  h.replace(h.find("%MOUNT%"), 7, kMountOptionHelp);
+  return h;
+}
 
 std::vector<double> aidedColumns(const PipelineOutput& o) {
   return {o.stationary ? 1.0 : 0.0,      o.zupt ? 1.0 : 0.0,       o.detection.statistic,
@@ -81,17 +96,41 @@ void printSummary(std::ostream& os, const NavState& start, const NavState& end, 
 int runProcess(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
                   withInputOptions({"init-lla", "init-vel", "init-rpy", "output", "gravity", "method", "aiding", "imu",
-                                    "rest-capture-s"}),
+                                    "rest-capture-s", "mount-rpy"}),
                   {"help", "height-hold", "smooth"});
   if (args.flag("help")) {
-    io.out << kHelp << '\n' << kInputOptionsHelp;
+    io.out << processHelp() << '\n' << kInputOptionsHelp;
     return kExitOk;
   }
   if (args.positional().size() != 1) throw UsageError("expected exactly one INPUT file");
   const std::string input = args.positional()[0];
 
   PipelineOptions options;
-  const InitialStateDeg init = initialStateFrom(args, {}, "missing required option --init-lla");
+  InitialStateDeg defaults;
+  std::string missing_lla = "missing required option --init-lla";
+  if (isRunFolder(input)) {
+    RunJsonContent meta;
+    SessionJournal journal;
+    std::string error;
+    if (!readRunSession(input, meta, journal, error)) {
+      io.err << "strapdown process: " << error << '\n';
+      return kExitInput;
+    }
+    for (const auto& p : journal.problems) io.err << "strapdown process: " << input << "/" << p << '\n';
+    applyJournal(journal, options);
+    if (meta.has_initial) {
+      missing_lla.clear();
+      const double lla[3] = {meta.lat_deg, meta.lon_deg, meta.height_m}, rpy[3] = {meta.roll_deg, meta.pitch_deg, meta.yaw_deg};
+      for (int k = 0; k < 3; ++k) {
+        defaults.lla[k] = lla[k];
+        defaults.vel[k] = meta.vel_n_m_s[k];
+        defaults.rpy[k] = rpy[k];
+      }
+    } else {
+      missing_lla = "--init-lla is needed: " + input + " records no start position";
+    }
+  }
+  const InitialStateDeg init = initialStateFrom(args, defaults, missing_lla);
   applyInitialState(init, options.initial);
   if (const auto g = args.value("gravity")) {
     const auto m = gravityModelFromString(*g);
@@ -106,6 +145,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   options.strapdown.height_hold = args.flag("height-hold");
   const bool smooth = aidingOptionsFrom(args, options);
   const bool aided = options.aiding != AidingMode::None;
+  mountOptionsFrom(args, options);
 
   const ReaderOptions ro = readerOptionsFrom(args);
   if (const int rc = refuseUnsafeOutputs("process", {input}, fileOutputs(args, {"output"}), io); rc >= 0) return rc;
@@ -136,6 +176,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   NavState start;
   std::vector<PipelineOutput> kept;  // the whole run, for the smoother
   double gap_total_s = 0.0;
+  bool smoothed = false;
   auto emit = [&](const PipelineOutput& o) {
     gap_total_s += o.gap_before_s;
     if (smooth) kept.push_back(o);
@@ -154,7 +195,8 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   }
   if (pipeline) {
     for (const PipelineOutput& out : pipeline->finish()) emit(out);
-    if (smooth && !pipeline->smooth(kept) && pipeline->gaps() > 0) {
+    smoothed = smooth && pipeline->smooth(kept);
+    if (smooth && !smoothed && pipeline->gaps() > 0) {
       io.err << "strapdown process: --smooth: not across link gaps; the forward solution is written\n";
     }
     if (smooth) {
@@ -189,9 +231,10 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "1-sigma      N %.3f m  E %.3f m  D %.3f m  yaw %.2f deg%s\n", last.sigma_pos_ned_m.x(),
                   last.sigma_pos_ned_m.y(), last.sigma_pos_ned_m.z(), units::radToDeg(last.sigma_yaw_rad),
-                  smooth ? " (smoothed)" : "");
+                  smoothed ? " (smoothed)" : "");
     io.out << buf;
   }
+  if (args.has("mount-rpy")) io.out << "mount        " << mountDescription(pipeline->mountEstimate()) << '\n';
   return kExitOk;
 }
 

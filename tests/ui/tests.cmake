@@ -23,3 +23,20 @@ endforeach()
 set_tests_properties(ui.studio_help_without_display PROPERTIES PASS_REGULAR_EXPRESSION "--init-lla" TIMEOUT 30)
 set_tests_properties(ui.studio_version_without_display PROPERTIES
                      PASS_REGULAR_EXPRESSION "Strapdown Studio ${PROJECT_VERSION}" TIMEOUT 30)
+# Issue 16 items 2-4 (run journal, inputs, menus) and the kill -9 proof against `strapdown emulate`;
+# its own main() also runs the application under test as a child process.
+add_executable(test_journal_window ${CMAKE_CURRENT_LIST_DIR}/test_journal_window.cpp)
+target_link_libraries(test_journal_window PRIVATE strapdown_ui Qt6::Test)
+set_target_properties(test_journal_window PROPERTIES AUTOMOC ON)
+strapdown_warnings(test_journal_window)
+target_compile_definitions(test_journal_window PRIVATE STRAPDOWN_CLI_PATH="$<TARGET_FILE:strapdown>"
+                           STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_journal_window strapdown)
+add_test(NAME ui.test_journal_window COMMAND test_journal_window)
+set_tests_properties(ui.test_journal_window PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 180)
+# test_run_recovery: the window's offer to recover an interrupted run (issue 19).
+add_executable(test_run_recovery ${CMAKE_CURRENT_LIST_DIR}/test_run_recovery.cpp)
+target_link_libraries(test_run_recovery PRIVATE strapdown_ui Qt6::Test)
+strapdown_warnings(test_run_recovery)
+add_test(NAME ui.test_run_recovery COMMAND test_run_recovery)
+set_tests_properties(ui.test_run_recovery PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 120)
