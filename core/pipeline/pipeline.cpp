@@ -51,7 +51,8 @@ Pipeline::Pipeline(const PipelineOptions& options)
       strapdown_(options_.strapdown, imuInitial(options_)),
       filter_(options_.aiding_options, provisionalNoise(options_), options_.initial_sigma, options_.initial.position(),
               holdHeight(options_)),
-      residual_(options_.residual) {
+      residual_(options_.residual),
+      gap_guard_(options_.gaps) {
   start_time_s_ = options_.initial.time_s;
   mounted_ = !isAligned(options_.mount) || options_.aiding_options.estimate_mount;
   filter_.setMount(dcmFromEuler(options_.mount));
@@ -194,6 +195,7 @@ void Pipeline::process(const Pending& p, bool zupt) {
   out_.nav = mounted_ ? vehicleNav(strapdown_.state()) : strapdown_.state();
   out_.detection = p.detection;
   out_.stationary = p.stationary;
+  out_.gap_before_s = p.gap_before_s;
   out_.zupt = zupt && options_.aiding != AidingMode::None;
   out_.gyro_bias_rad_s = options_.gyro_bias_rad_s + filter_.gyroBias_rad_s();
   out_.accel_bias_m_s2 = options_.accel_bias_m_s2 + filter_.accelBias_m_s2();
@@ -216,15 +218,22 @@ void Pipeline::drain(bool all) {
 const std::vector<PipelineOutput>& Pipeline::push(const ImuSample& raw) {
   ready_.clear();
   if (!(raw.dt_s > 0.0)) return ready_;
-  const Pending p = detect(raw);
+  admit(raw);  // gaps first: pipeline_gaps.cpp
+  return ready_;
+}
+
+void Pipeline::pushOne(const ImuSample& raw, double gap_before_s, bool still) {
+  Pending p = detect(raw);
+  p.gap_before_s = gap_before_s;
+  if (still) p.stationary = true;  // a still window after a gap: ZUPT at once
   lookahead_.push_back(p);
   if (!p.stationary) ++moving_in_lookahead_;
   drain(false);
-  return ready_;
 }
 
 const std::vector<PipelineOutput>& Pipeline::finish() {
   ready_.clear();
+  releaseHeld();
   drain(true);
   // The last partial covariance epoch, so the smoother's records cover every output.
   if (options_.aiding != AidingMode::None && filter_.close() && smoother_) smoother_->add(filter_.lastRecord());
@@ -232,7 +241,8 @@ const std::vector<PipelineOutput>& Pipeline::finish() {
 }
 
 bool Pipeline::smooth(std::vector<PipelineOutput>& outputs) const {
-  if (!smoother_ || smoother_->outputs() != outputs.size()) return false;
+  // Not across a gap: the covariance was reset there, which the backward pass cannot follow.
+  if (!smoother_ || smoother_->outputs() != outputs.size() || gap_count_ > 0) return false;
   const std::vector<SmoothedEpoch> sm = smoother_->smooth();
   // Radii for the position correction: metre-scale carts, the start's radii are exact enough.
   EpochEarth earth;
