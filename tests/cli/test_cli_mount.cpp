@@ -103,3 +103,23 @@ TEST(CliMount, ZUpSimulationReadsPlusOneGOnZ) {
   ASSERT_LT(az, values.size()) << rows[header];
   EXPECT_NEAR(std::stod(values[az]), 9.80, 0.01) << names[az];
 }
+
+TEST(CliMount, ZUpSensorWithAxesMapProcessesExactlyAsForwardRightDown) {
+  // Negating two axes is exact in floating point, so a z-up recording read with --axes x,-y,-z and the
+  // same unit recorded forward-right-down give the same solution to the last bit (mounted 0,2,5 here,
+  // to exercise both rotations; an ideal unit, pure INS, so every difference would show).
+  auto solve = [](const std::string& frame, const std::vector<std::string>& axes) {
+    const std::string in = test::scratchPath("cli_axes_" + frame + ".txt");
+    const std::string out = test::scratchPath("cli_axes_" + frame + ".csv");
+    const auto sim = runCli({"simulate", "--scenario", "seed_push", "--imu", "ideal", "--mount-rpy", "0,2,5",
+                             "--sensor-frame", frame, "--output", in});
+    EXPECT_EQ(sim.code, 0) << sim.err;
+    const auto r = runCli(with(with({"process", in, "--mount-rpy", "0,2,5", "--output", out}, kStart), axes));
+    EXPECT_EQ(r.code, 0) << r.err;
+    return test::readFile(out);
+  };
+  const std::string frd = solve("frd", {});
+  const std::string zup = solve("z-up", {"--axes", "x,-y,-z"});
+  ASSERT_GT(frd.size(), 1000u);
+  EXPECT_EQ(frd, zup);
+}
