@@ -288,6 +288,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
       "settings.rest_capture_s = " + num(options.rest_capture_s) + " (detector thresholds and noise from the still start)",
       "settings.zupt_lookahead_s = " + num(options.zupt_lookahead_s),
       mountHeaderLine(options.mount, options.aiding_options.estimate_mount),
+      "settings.axes = " + args.value("axes").value_or("x,y,z") + " (sensor -> body axes map)",
       "settings.time_range_s = [" + num(from_s) + ", " + num(to_s) + "]",
       "initial.lat_deg,lon_deg,height_m = " + num(lla[0]) + ", " + num(lla[1]) + ", " + num(lla[2]),
       "initial.vel_n_m_s = " + num(vel[0]) + ", " + num(vel[1]) + ", " + num(vel[2]),
@@ -401,6 +402,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
           << num(lla[2]) << ", \"vel_n_m_s\": [" << num(vel[0]) << ", " << num(vel[1]) << ", " << num(vel[2])
           << "], \"roll_deg\": " << num(rpy[0]) << ", \"pitch_deg\": " << num(rpy[1]) << ", \"yaw_deg\": " << num(rpy[2])
           << "},\n  \"mount\": " << mountJsonSection(options.mount, options.aiding_options.estimate_mount)
+          << ",\n  \"axes\": " << jsonQuote(args.value("axes").value_or("x,y,z"))
           << ",\n  \"annotations\": []\n}\n";
       text = out.str();
     }

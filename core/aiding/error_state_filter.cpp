@@ -205,6 +205,9 @@ bool ErrorStateFilter::close() {
 
 void ErrorStateFilter::restart(const ErrorCovariance& P, const NavState& nav, const EpochEarth& earth) {
   P_ = P;
+  // The new P was made outside the mount's blocks (a gap's growth, a re-levelling's tilt update): their
+  // cross-covariance no longer matches it. Dropping it keeps the joint covariance positive semi-definite.
+  P_xm_.setZero();
   record_.P_post = P_;
   r_begin_n_m_ = positionFromOrigin(nav, origin_, earth);
   record_.r_n_m = r_begin_n_m_;

@@ -73,7 +73,7 @@ void Pipeline::crossGap(const GapCheck& gap) {
   if (detector_) detector_->reset();
   if (second_opinion_) second_opinion_->reset();
   second_still_ = false;
-  out_.nav = nav;
+  out_.nav = vehicleNav(nav);  // the vehicle's attitude with a mount
   if (aided) fillSigmas();
 }
 
