@@ -7,19 +7,32 @@
 
 #include "app/cli/cmd_calib_common.hpp"
 #include "core/calib/bias_capture.hpp"
+#include "core/calib/start_rest.hpp"
+#include "core/pipeline/motion_profile.hpp"
 
 namespace sd::cli {
 
 namespace {
-const char* kHelp = R"(usage: strapdown detect INPUT [--detector variance|glrt|seed] [--output FLAGS.csv] [options]
+const char* kHelp = R"(usage: strapdown detect INPUT [--profile cart|foot] [--detector variance|glrt|seed] [--output FLAGS.csv] [options]
 
 Runs a stationary detector over a recorded IMU file. Prints the thresholds, the false-alarm rate they
 imply for white noise (chi-square) and the stationary segments; --output writes one row per sample:
   time_s,statistic,threshold,stationary
 (statistic is 'nan' until the first window is full; stationary is 0 or 1).
 
+The thresholds come from a stated false-alarm rate over the noise of the declared rest: --rest T0:T1,
+else the start rest (the first --rest-capture-s, cut at its first motion), else (no still start) the
+quietest 10 s block, said so. The profile sets the defaults `process --profile` uses for the same
+detector: cart (variance on 17 samples at 1e-6, a stop's vibration allowed, hold 0.1 s) or foot (GLRT on 20 ms
+with the stance-motion allowance, enter at 0.8 x the threshold, hold 0.04 s); see docs/aiding.md.
+
 options:
-%s  --min-segment S      shortest segment listed, seconds (default 1)
+%s  --profile NAME       cart (default) or foot
+  --false-alarm P      per-window probability that a still sensor is called moving (cart 1e-6, foot 1e-3):
+                       the threshold is its chi-square quantile
+  --enter-factor F     hysteresis: enter below F x threshold, leave above it (cart 1, foot 0.8)
+  --rest-capture-s S   the declared still start (default 5 s)
+  --min-segment S      shortest segment listed, seconds (default 1)
   --output FILE        per-sample CSV
   --capture N|Ts       bias capture: N samples (e.g. 200, the seed's) or T seconds (e.g. 30s) from the
                        first stationary sample at or after --capture-from; aborted with a message
@@ -30,22 +43,104 @@ examples:
   strapdown detect lasergyro_increments.txt --output flags.csv
   strapdown detect lasergyro_increments.txt --detector glrt --detector-window 50 --rest 600:700
   strapdown detect cart.txt --detector seed --capture 200 --capture-from 2
+  strapdown detect short_walk.csv --axes x,-y,-z --profile foot --min-segment 0.05
 
 exit codes: 0 done, 1 unreadable input, no bias capture window or unwritable output, 2 usage error.
 )";
 
+// The profile's detector, the operator's explicit settings on top, thresholds from the declared rest.
+DetectorOptions detectOptions(const Args& args, const std::vector<ImuSample>& samples, std::string& rest_note) {
+  MotionProfile profile = MotionProfile::Cart;
+  if (const auto p = args.value("profile")) {
+    const auto m = motionProfileFromString(*p);
+    if (!m) throw UsageError("--profile: expected cart or foot, got '" + *p + "'");
+    profile = *m;
+  }
+  DetectorOptions o = detectorDefaults(profile);
+  if (const auto d = args.value("detector")) {
+    const auto k = detectorKindFromString(*d);
+    if (!k) throw UsageError("--detector: expected variance, glrt or seed, got '" + *d + "'");
+    o.kind = *k;
+  }
+  if (args.has("detector-window")) {
+    const long w = args.integer("detector-window", 0);
+    if (w < 2 || w > 100000) throw UsageError("--detector-window: expected 2..100000 samples, got " + std::to_string(w));
+    o.window = static_cast<int>(w);
+    o.window_s = 0.0;
+  }
+  if (o.kind == DetectorKind::Seed && !args.has("detector-window")) o.window = o.seed_range + 1;
+  o.seed_range = o.window - 1;
+  if (args.has("false-alarm")) {
+    o.false_alarm = args.number("false-alarm", 0.0);
+    if (!(o.false_alarm > 0.0 && o.false_alarm < 0.5)) throw UsageError("--false-alarm: expected a probability in (0, 0.5)");
+  }
+  if (args.has("multiplier")) {
+    o.multiplier = args.number("multiplier", 0.0);
+    if (!(o.multiplier > 0)) throw UsageError("--multiplier: must be positive");
+    o.false_alarm = 0.0;
+  }
+  if (args.has("gamma")) {
+    o.glrt_gamma = args.number("gamma", 0.0);
+    if (!(o.glrt_gamma > 0)) throw UsageError("--gamma: must be positive");
+    o.false_alarm = 0.0;
+  }
+  o.min_hold_s = args.number("hold", o.min_hold_s);
+  if (!(o.min_hold_s >= 0.0)) throw UsageError("--hold: must not be negative");
+  o.enter_factor = args.number("enter-factor", o.enter_factor);
+  if (!(o.enter_factor > 0.0 && o.enter_factor <= 1.0)) throw UsageError("--enter-factor: expected (0, 1]");
+  if (o.kind == DetectorKind::Seed) {
+    rest_note = "none (the seed's absolute thresholds)";
+    return o;
+  }
+  char buf[256];
+  if (const auto r = args.value("rest")) {
+    const auto [t0, t1] = calib_cli::parseWindow("rest", *r);
+    const auto [b, e] = indexRange(samples, t0, t1);
+    if (e < b + 2) throw UsageError("--rest: fewer than 2 samples in " + *r);
+    std::snprintf(buf, sizeof buf, "%.3f - %.3f s (--rest)", t0, t1);
+    rest_note = buf;
+    return optionsFromRest(std::vector<ImuSample>(samples.begin() + static_cast<std::ptrdiff_t>(b),
+                                                  samples.begin() + static_cast<std::ptrdiff_t>(e)),
+                           o);
+  }
+  // The start rest, checked as `process` checks it.
+  StartRestOptions ro;
+  ro.max_s = args.number("rest-capture-s", 5.0);
+  if (!(ro.max_s > 0.0)) throw UsageError("--rest-capture-s must be positive");
+  ro.false_alarm = 1e-6;
+  const double t_start = samples.front().time_s - samples.front().dt_s;
+  StartRestCheck check(ro, t_start);
+  for (const auto& s : samples)
+    if (check.add(s)) break;
+  if (check.stillSeconds() >= ro.min_still_s && check.stillSamples() >= 2) {
+    std::snprintf(buf, sizeof buf, "%.3f - %.3f s (the start rest%s%s)", t_start, t_start + check.stillSeconds(),
+                  check.motion() ? ", cut at its first motion: " : "", check.motion() ? check.reason().c_str() : "");
+    rest_note = buf;
+    return optionsFromRest(std::vector<ImuSample>(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(check.stillSamples())), o);
+  }
+  const double dt = samples.size() > 1 ? (samples.back().time_s - samples.front().time_s) /
+                                             static_cast<double>(samples.size() - 1)
+                                       : 0.01;
+  const auto block = static_cast<std::size_t>(std::max(2.0, std::round(10.0 / std::max(dt, 1e-6))));
+  std::snprintf(buf, sizeof buf, "the quietest 10 s block: the start is not still (%s); give --rest T0:T1",
+                check.reason().empty() ? "too short" : check.reason().c_str());
+  rest_note = buf;
+  return optionsFromQuietestBlock(samples, o, block);
+}
+
 int runDetect(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
                   {"format", "on-error", "axes", "detector", "detector-window", "rest", "multiplier", "gamma", "hold", "output",
-                   "min-segment", "capture", "capture-from"},
+                   "min-segment", "capture", "capture-from", "profile", "false-alarm", "enter-factor", "rest-capture-s"},
                   {"help"});
   if (args.flag("help")) {
-    io.out << calib_cli::withOptions(kHelp, calib_cli::kReaderOptionsHelp + calib_cli::detectorOptionsHelp("17", "2.45: chi2(16) 99.9 % / 16"));
+    io.out << calib_cli::withOptions(kHelp, calib_cli::kReaderOptionsHelp + calib_cli::detectorOptionsHelp("17; foot: 20 ms", "from --false-alarm"));
     return kExitOk;
   }
   std::vector<ImuSample> samples;
   if (const int rc = calib_cli::loadSamples("detect", args, samples, io); rc >= 0) return rc;
-  const DetectorOptions o = calib_cli::detectorOptions(args, samples);
+  std::string rest_note;
+  const DetectorOptions o = detectOptions(args, samples, rest_note);
   const double min_seg = args.number("min-segment", 1.0);
 
   std::vector<DetectorOutput> flags;
@@ -93,6 +188,9 @@ int runDetect(const std::vector<std::string>& argv, Io io) {
                   o.seed_gyro_thresh_deg2_s2.x(), o.seed_gyro_thresh_deg2_s2.y(), o.seed_gyro_thresh_deg2_s2.z(),
                   o.seed_accel_thresh_m2_s4);
   }
+  io.out << buf;
+  io.out << "rest         " << rest_note << '\n';
+  std::snprintf(buf, sizeof buf, "hysteresis   enter below %.3g x threshold, hold %.3g s\n", o.enter_factor, o.min_hold_s);
   io.out << buf;
   std::snprintf(buf, sizeof buf, "stationary   %zu of %zu samples (%.1f %%), %zu segments >= %.3g s\n", still,
                 samples.size(), 100.0 * static_cast<double>(still) / static_cast<double>(samples.size()),

@@ -7,6 +7,7 @@
 #include "app/cli/aiding_options.hpp"
 #include "app/cli/args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/detector_options.hpp"
 #include "app/cli/initial_state_options.hpp"
 #include "app/cli/input_options.hpp"
 #include "core/io/nav_csv_writer.hpp"
@@ -28,7 +29,10 @@ initial state as the first row):
 options:
   --init-lla LAT,LON,H start position: degrees, degrees, metres above the WGS-84 ellipsoid (required)
   --init-vel VN,VE,VD  start velocity in NED, m/s (default 0,0,0)
-  --init-rpy R,P,Y     start roll, pitch, yaw in degrees (default 0,0,0)
+  --init-rpy R,P,Y     start roll, pitch, yaw in degrees; without it roll and pitch are levelled from
+                       the start rest, and yaw comes from --init-yaw, else gyrocompassing when
+                       feasible, else 0 (with a notice)
+  --init-yaw Y         start yaw in degrees, with roll and pitch levelled from the start rest
   --output FILE        solution CSV ('-' for stdout); without it only the summary is printed
   --gravity MODEL      wgs84 (Somigliana with height term, default) or seed (the 2003 report's formula)
   --method NAME        exact (coning/sculling, default) or seed (first-order DCM update)
@@ -38,7 +42,9 @@ options:
   --smooth             with aiding: a backward (RTS) pass over the whole run before writing
   --imu PRESET         with aiding: noise figures of a simulator preset (imu300cc, adis16488, ideal);
                        default: measured from the first rest-capture-s seconds, which must be still
-  --rest-capture-s S   length of the still start used for noise figures and thresholds (default 5)
+  --rest-capture-s S   the declared still start (default 5 s, its longest): noise figures, thresholds
+                       and levelling come from it; it ends at the first motion and only its still part
+                       counts; under 1 s still is refused where levelling or noise figures need it
 
 With aiding the output adds the columns
   stationary,zupt,statistic,threshold,sigma_n_m,sigma_e_m,sigma_d_m,sigma_yaw_deg,corr_ne
@@ -49,6 +55,8 @@ examples:
       --init-lla -32.8307739996,-68.7927820001,700 --init-vel 0.019319,-0.005176,0 \
       --init-rpy 0,0,345 --output solution.csv
   strapdown process cart.txt --init-lla 40.75,-89.67,250 --aiding zupt+nhc --smooth --output cart.csv
+  strapdown process short_walk.csv --axes x,-y,-z --profile foot --aiding zupt --smooth \
+      --init-lla 51.45,-2.6,0 --output walk.csv
 
 exit codes: 0 done, 1 unreadable input (or --on-error stop hit) or unwritable output, 2 usage error
 (missing or bad option, unknown format).
@@ -76,20 +84,94 @@ void printSummary(std::ostream& os, const NavState& start, const NavState& end, 
                 units::radToDeg(e.roll_rad), units::radToDeg(e.pitch_rad), units::radToDeg(e.yaw_rad));
   os << buf;
 }
+// Path length, 3-D closure and ZUPTs of what was written (the smoothed run with --smooth).
+struct RunTally {
+  bool have = false;
+  NavState last;
+  double path_m = 0.0;
+  std::uint64_t zupt_samples = 0, stops = 0;
+  bool in_stop = false;
+  void add(const PipelineOutput& o) {
+    if (have) path_m += nedFromGeodetic(o.nav.position(), last.position()).norm();
+    last = o.nav;
+    have = true;
+    if (o.zupt) ++zupt_samples;
+    if (o.zupt && !in_stop) ++stops;
+    in_stop = o.zupt;
+  }
+  void print(std::ostream& os, const NavState& start, const NavState& end, bool aided, bool smooth) const {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "3-D          %.3f m from the start, path %.3f m%s\n",
+                  nedFromGeodetic(end.position(), start.position()).norm(), path_m, smooth ? " (smoothed)" : "");
+    os << buf;
+    if (aided) {
+      std::snprintf(buf, sizeof buf, "zupt         %llu stops, %llu samples\n", static_cast<unsigned long long>(stops),
+                    static_cast<unsigned long long>(zupt_samples));
+      os << buf;
+    }
+  }
+};
+
+// What the start rest was and what was done with it; an exit code when the run must stop, else -1.
+int reportRest(Io io, const std::string& input, const Pipeline& p) {
+  const RestReport& r = p.restReport();
+  if (!r.ended) return -1;
+  char buf[768];
+  if (r.refused) {
+    std::snprintf(buf, sizeof buf,
+                  "strapdown process: %s: the start is not still: %.2f s of the %.2g s declared rest are still%s%s; "
+                  "%s need at least %.2g s still: start the recording at rest, or give --init-rpy%s\n",
+                  input.c_str(), r.still_s, r.declared_s, r.reason.empty() ? "" : " (", r.reason.empty() ? "" : (r.reason + ")").c_str(),
+                  p.options().level_from_rest ? "levelling and noise figures" : "the noise figures",
+                  p.options().min_rest_s, p.options().aiding != AidingMode::None ? " and --imu PRESET" : "");
+    io.err << buf;
+    return kExitInput;
+  }
+  if (r.motion) {
+    std::snprintf(buf, sizeof buf, "strapdown process: notice: start rest cut to its still %.2f s of %.2g s declared (%s)\n",
+                  r.still_s, r.declared_s, r.reason.c_str());
+    io.err << buf;
+  }
+  if (!r.gravity_advice.empty()) io.err << "strapdown process: warning: " << r.gravity_advice << '\n';
+  if (r.levelled) {
+    std::snprintf(buf, sizeof buf, "levelled     roll %.3f  pitch %.3f  yaw %.3f deg from the %.2f s start rest: %s\n",
+                  units::radToDeg(r.attitude.roll_rad), units::radToDeg(r.attitude.pitch_rad),
+                  units::radToDeg(r.attitude.yaw_rad), r.still_s, r.levelling.c_str());
+    io.out << buf;
+    if (!p.options().user_yaw && r.levelling.find("gyrocompass accepted") == std::string::npos)
+      io.err << "strapdown process: notice: yaw starts at 0 (no --init-yaw given, no gyrocompass)\n";
+  } else if (p.options().level_from_rest) {
+    io.err << "strapdown process: warning: not levelled: " << r.levelling << '\n';
+  } else if (r.tilt_vs_initial_rad > units::degToRad(5.0)) {
+    std::snprintf(buf, sizeof buf,
+                  "strapdown process: warning: gravity at the start rest is %.1f deg away from what --init-rpy "
+                  "implies (leave --init-rpy out to level from the rest)\n",
+                  units::radToDeg(r.tilt_vs_initial_rad));
+    io.err << buf;
+  }
+  return -1;
+}
+
 int runProcess(const std::vector<std::string>& argv, Io io) {
   const Args args(argv,
-                  withInputOptions({"init-lla", "init-vel", "init-rpy", "output", "gravity", "method", "aiding", "imu",
-                                    "rest-capture-s"}),
+                  withStationarityOptions(withInputOptions({"init-lla", "init-vel", "init-rpy", "init-yaw", "output",
+                                                            "gravity", "method", "aiding", "imu", "rest-capture-s"})),
                   {"help", "height-hold", "smooth"});
   if (args.flag("help")) {
-    io.out << kHelp << '\n' << kInputOptionsHelp;
+    io.out << kHelp << '\n' << kInputOptionsHelp << '\n' << kStationarityOptionsHelp;
     return kExitOk;
   }
   if (args.positional().size() != 1) throw UsageError("expected exactly one INPUT file");
   const std::string input = args.positional()[0];
 
   PipelineOptions options;
-  const InitialStateDeg init = initialStateFrom(args, {}, "missing required option --init-lla");
+  InitialStateDeg init = initialStateFrom(args, {}, "missing required option --init-lla");
+  if (args.has("init-rpy") && args.has("init-yaw")) throw UsageError("--init-yaw: give either --init-rpy or --init-yaw");
+  if (!args.has("init-rpy")) {
+    options.level_from_rest = true;
+    options.user_yaw = args.has("init-yaw");
+    init.rpy[2] = args.number("init-yaw", 0.0);
+  }
   applyInitialState(init, options.initial);
   if (const auto g = args.value("gravity")) {
     const auto m = gravityModelFromString(*g);
@@ -103,6 +185,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   }
   options.strapdown.height_hold = args.flag("height-hold");
   const bool smooth = aidingOptionsFrom(args, options);
+  stationarityOptionsFrom(args, options);
   const bool aided = options.aiding != AidingMode::None;
 
   const ReaderOptions ro = readerOptionsFrom(args);
@@ -132,9 +215,23 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   std::unique_ptr<Pipeline> pipeline;
   NavState start;
   std::vector<PipelineOutput> kept;  // the whole run, for the smoother
-  auto emit = [&](const PipelineOutput& o) {
+  RunTally tally;
+  auto write = [&](const PipelineOutput& o) {
     if (smooth) kept.push_back(o);
     else if (writer) writer->write(o.nav, aided ? aidedColumns(o) : std::vector<double>{});
+    if (!smooth) tally.add(o);
+  };
+  // The first row is the start state, levelled once the start rest has ended (outputs wait for it).
+  bool started = false;
+  auto emit = [&](const std::vector<PipelineOutput>& outs) {
+    if (!started && !outs.empty()) {
+      started = true;
+      start = pipeline->initialOutput().nav;
+      write(pipeline->initialOutput());
+      if (const int rc = reportRest(io, input, *pipeline); rc >= 0) return rc;
+    }
+    for (const PipelineOutput& out : outs) write(out);
+    return -1;
   };
   while (reader->next(sample)) {
     applyAxesOption(axes, sample);
@@ -142,17 +239,17 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
       options.initial.time_s = sample.time_s - sample.dt_s;
       pipeline = std::make_unique<Pipeline>(options);
       start = pipeline->current().nav;
-      emit(pipeline->current());
     }
-    for (const PipelineOutput& out : pipeline->push(sample)) emit(out);
+    if (const int rc = emit(pipeline->push(sample)); rc >= 0) return rc;
     ++count;
   }
   if (pipeline) {
-    for (const PipelineOutput& out : pipeline->finish()) emit(out);
+    if (const int rc = emit(pipeline->finish()); rc >= 0) return rc;
     if (smooth) {
       pipeline->smooth(kept);
       for (const auto& o : kept) {
         if (writer) writer->write(o.nav, aidedColumns(o));
+        tally.add(o);
       }
     }
   }
@@ -171,6 +268,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   }
   const PipelineOutput& last = smooth && !kept.empty() ? kept.back() : pipeline->current();
   printSummary(io.out, start, last.nav, count);
+  tally.print(io.out, start, last.nav, aided, smooth);
   if (aided) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "1-sigma      N %.3f m  E %.3f m  D %.3f m  yaw %.2f deg%s\n", last.sigma_pos_ned_m.x(),

@@ -8,4 +8,5 @@ list(APPEND STRAPDOWN_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/seed_filters.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stationary_detector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stationary_search.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/start_rest.cpp
 )

@@ -196,12 +196,24 @@ DetectorOptions optionsFromRest(const std::vector<ImuSample>& rest, const Detect
   // An axis whose quantised output never changed has zero variance: floor it at 1e-6 of the others.
   const double floor_g = 1e-6 * std::max(var.head<3>().maxCoeff(), 1e-30);
   const double floor_a = 1e-6 * std::max(var.tail<3>().maxCoeff(), 1e-30);
-  o.gyro_ref_var_rad2_s2 = var.head<3>().cwiseMax(floor_g);
-  o.accel_ref_var_m2_s4 = var.tail<3>().cwiseMax(floor_a);
-  o.glrt_sigma_accel_m_s2 = std::sqrt(std::max(var.tail<3>().mean(), 1e-30));
+  const double ma = base.glrt_motion_sigma_accel_m_s2, mg = base.glrt_motion_sigma_gyro_rad_s;
+  o.gyro_ref_var_rad2_s2 = (var.head<3>().cwiseMax(floor_g).array() + mg * mg).matrix();
+  o.accel_ref_var_m2_s4 = (var.tail<3>().cwiseMax(floor_a).array() + ma * ma).matrix();
+  o.glrt_sigma_accel_m_s2 = std::sqrt(std::max(var.tail<3>().mean() + ma * ma, 1e-30));
   // The GLRT gyro term uses |w|^2 itself (earth rate and bias included), so use the mean square.
-  o.glrt_sigma_gyro_rad_s = std::sqrt(std::max(var.head<3>().mean() + mean.head<3>().squaredNorm() / 3.0, 1e-30));
+  o.glrt_sigma_gyro_rad_s =
+      std::sqrt(std::max(var.head<3>().mean() + mean.head<3>().squaredNorm() / 3.0 + mg * mg, 1e-30));
   o.gravity_m_s2 = mean.tail<3>().norm();
+  const double span_s = rest.back().time_s - (rest.front().time_s - rest.front().dt_s);
+  const double dt_s = span_s / static_cast<double>(rest.size());
+  if (base.window_s > 0.0 && dt_s > 0.0) {
+    o.window = static_cast<int>(std::clamp(std::lround(base.window_s / dt_s), 2L, 100000L));
+    o.seed_range = o.window - 1;
+  }
+  if (base.false_alarm > 0.0 && base.false_alarm < 1.0) {
+    o.multiplier = varianceMultiplierFor(o.window, base.false_alarm);
+    o.glrt_gamma = glrtGammaFor(o.window, base.false_alarm);
+  }
   return o;
 }
 

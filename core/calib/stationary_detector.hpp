@@ -55,6 +55,16 @@ struct DetectorOptions {
   // Hysteresis (enter below enter_factor * threshold, leave above threshold) and hold time.
   double enter_factor = 1.0;
   double min_hold_s = 0.0;
+
+  // Set from a rest by optionsFromRest (0: not used, `window` / `multiplier` / `glrt_gamma` stand):
+  double window_s = 0.0;     // window as a duration, turned into samples at the rest's sample interval
+  double false_alarm = 0.0;  // per-window probability that a still white-noise sensor leaves "stationary":
+                             // multiplier and gamma become the chi-square quantiles for it
+  // Variance and Glrt: what a "still" body may still do, added in quadrature to the rest's noise
+  // (per-axis reference sigmas, GLRT sigmas). A foot in stance rolls over its contact point; a vehicle
+  // at a stop vibrates (see motion_profile.hpp). 0: the sensor's noise alone.
+  double glrt_motion_sigma_accel_m_s2 = 0.0;
+  double glrt_motion_sigma_gyro_rad_s = 0.0;
 };
 
 struct DetectorOutput {
@@ -110,8 +120,10 @@ double glrtFalseAlarm(int window, double gamma);
 double glrtGammaFor(int window, double p_false_alarm);
 
 // Thresholds from a captured rest: reference variances = per-axis rest variance of the rates (Variance)
-// and GLRT sigmas = RMS of the rest's per-axis standard deviations (Glrt), gravity = |mean f|.
-// Keeps kind, window, multiplier, gamma and hysteresis of `base`. Needs >= 2 samples.
+// and GLRT sigmas = RMS of the rest's per-axis standard deviations (Glrt), each with base's motion
+// allowance added in quadrature, gravity = |mean f|. Window from base.window_s and threshold from
+// base.false_alarm when they are set (at the rest's mean sample interval); otherwise kind, window,
+// multiplier, gamma and hysteresis of `base` are kept. Needs >= 2 samples.
 DetectorOptions optionsFromRest(const std::vector<ImuSample>& rest, const DetectorOptions& base);
 
 }  // namespace sd

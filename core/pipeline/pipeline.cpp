@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/calib/alignment.hpp"
 #include "core/nav/earth.hpp"
 
 namespace sd {
@@ -39,8 +40,18 @@ Pipeline::Pipeline(const PipelineOptions& options)
               holdHeight(options_)),
       residual_(options_.residual) {
   start_time_s_ = options_.initial.time_s;
-  const bool need_rest = options_.detector_from_rest || (options_.aiding != AidingMode::None && !options_.noise);
-  if (!need_rest) {
+  rest_report_.declared_s = options_.rest_capture_s;
+  rest_report_.needed = options_.level_from_rest || (options_.aiding != AidingMode::None && !options_.noise);
+  const bool need_rest = options_.detector_from_rest || rest_report_.needed;
+  filter_.setNoise(withDynamic(provisionalNoise(options_)));
+  if (need_rest) {
+    StartRestOptions ro;
+    ro.max_s = options_.rest_capture_s;
+    ro.min_still_s = options_.min_rest_s;
+    // 20 blocks x 6 axes x 3 tests a run: a false cut of a truly still rest in ~1 run of 3000.
+    ro.false_alarm = 1e-6;
+    rest_check_.emplace(ro, start_time_s_);
+  } else {
     rest_done_ = true;
     detector_.emplace(options_.detector);
     if (useResidual() && options_.statistical_second_opinion) second_opinion_.emplace(secondOpinionOptions(options_.detector));
@@ -54,10 +65,82 @@ Pipeline::Pipeline(const PipelineOptions& options)
   out_.accel_bias_m_s2 = options_.accel_bias_m_s2;
   if (options_.aiding != AidingMode::None) fillSigmas();
   if (smoother_) smoother_->add(filter_.lastRecord());
+  initial_out_ = out_;
+}
+
+ImuNoise Pipeline::withDynamic(ImuNoise n) const {
+  const double a = options_.dynamic_accel_white_m_s2_sqrt_hz, g = options_.dynamic_gyro_white_rad_s_sqrt_hz;
+  n.accel_white_m_s2_sqrt_hz = (n.accel_white_m_s2_sqrt_hz.cwiseAbs2().array() + a * a).sqrt().matrix();
+  n.gyro_white_rad_s_sqrt_hz = (n.gyro_white_rad_s_sqrt_hz.cwiseAbs2().array() + g * g).sqrt().matrix();
+  return n;
+}
+
+void Pipeline::levelFromRest() {
+  RestReport& r = rest_report_;
+  Eigen::Vector3d sum_dv = Eigen::Vector3d::Zero();
+  double sum_dt = 0.0;
+  for (const auto& s : rest_) {
+    sum_dv += s.dvel_m_s;
+    sum_dt += s.dt_s;
+  }
+  if (!(sum_dt > 0.0)) return;
+  r.mean_f_b_m_s2 = sum_dv / sum_dt;
+  r.gravity_advice = gravityAxesAdvice(r.mean_f_b_m_s2);
+  // Gravity's direction as the initial attitude expects it (f_b = C_b_n (0, 0, -g)) against the rest's.
+  const Eigen::Vector3d expected = -options_.initial.C_n_b.transpose().col(2);
+  r.tilt_vs_initial_rad = std::acos(std::clamp(expected.dot(r.mean_f_b_m_s2.normalized()), -1.0, 1.0));
+  r.attitude = eulerFromDcm(options_.initial.C_n_b);
+  if (!options_.level_from_rest || rest_.size() < 2) return;
+  AlignmentOptions ao;
+  ao.lat_rad = options_.initial.lat_rad;
+  ao.height_m = options_.initial.height_m;
+  ao.user_yaw_rad = r.attitude.yaw_rad;
+  ao.gyrocompass = !options_.user_yaw;
+  const AlignmentResult a = alignWindow(rest_, 0, rest_.size(), ao);
+  r.levelled = a.level_ok;
+  r.levelling = a.verdict;
+  r.attitude = a.euler;
+  options_.initial.setAttitude(a.euler);
+  // No sample has been processed yet (outputs are held during the rest): restart from the level state.
+  NavState start = strapdown_.state();
+  start.setAttitude(a.euler);
+  strapdown_.setState(start);
+  out_.nav = strapdown_.state();
+  initial_out_.nav = out_.nav;
 }
 
 void Pipeline::finishRest() {
   rest_done_ = true;
+  // Only the still part counts; the samples after it (at most two blocks) are motion.
+  const std::size_t seen = rest_check_ ? rest_check_->samplesSeen() : rest_.size();
+  const bool motion = rest_check_ && rest_check_->motion();
+  const std::size_t still = motion ? std::min(rest_check_->stillSamples(), rest_.size()) : rest_.size();
+  RestReport& rr = rest_report_;
+  rr.ended = true;
+  rr.motion = motion;
+  rr.still_samples = still;
+  rr.still_s = still > 0 ? rest_[still - 1].time_s - (rest_.front().time_s - rest_.front().dt_s) : 0.0;
+  rr.reason = rest_check_ ? rest_check_->reason() : std::string();
+  rr.refused = rr.needed && (rr.still_s < options_.min_rest_s - 1e-9 || still < 2);
+  rest_.resize(still);
+  levelFromRest();
+  if (!options_.aiding_options.zaru && options_.aiding != AidingMode::None && rest_.size() >= 2) {
+    // Without ZARU (a foot rolls in its stances) nothing but the start rest tells the filter the gyro
+    // bias, and ZUPT does not observe the vertical one at all: heading would drift with it. The rest's
+    // mean rate, less the earth's rate at the levelled attitude, is taken as the bias.
+    Eigen::Vector3d sum_dth = Eigen::Vector3d::Zero();
+    double sum_dt = 0.0;
+    for (const auto& s : rest_) {
+      sum_dth += s.dtheta_rad;
+      sum_dt += s.dt_s;
+    }
+    const Eigen::Vector3d w_ie_n = earthRateNed(std::sin(options_.initial.lat_rad), std::cos(options_.initial.lat_rad));
+    const Eigen::Vector3d bias = sum_dth / sum_dt - strapdown_.state().C_n_b.transpose() * w_ie_n;
+    options_.gyro_bias_rad_s += bias;
+    for (auto& s : rest_) s.dtheta_rad -= bias * s.dt_s;
+    out_.gyro_bias_rad_s = options_.gyro_bias_rad_s;
+    initial_out_.gyro_bias_rad_s = options_.gyro_bias_rad_s;
+  }
   const DetectorOptions det = options_.detector_from_rest ? optionsFromRest(rest_, options_.detector) : options_.detector;
   detector_.emplace(det);
   if (useResidual() && options_.statistical_second_opinion)
@@ -69,11 +152,27 @@ void Pipeline::finishRest() {
     if (second_opinion_) second_opinion_->update(rest_[i]);
   }
   if (!options_.noise && rest_.size() >= 2) {
-    const Eigen::Matrix<double, 6, 1> var = rest_m2_ / static_cast<double>(rest_.size() - 1);
-    filter_.setNoise(ImuNoise::fromSampleVariance(var.head<3>(), var.tail<3>(), rest_.back().dt_s));
+    Eigen::Matrix<double, 6, 1> mean = Eigen::Matrix<double, 6, 1>::Zero(), var = mean;
+    for (const auto& s : rest_) mean += sampleRates(s);
+    mean /= static_cast<double>(rest_.size());
+    for (const auto& s : rest_) var += (sampleRates(s) - mean).cwiseAbs2();
+    var /= static_cast<double>(rest_.size() - 1);
+    const double dt = (rest_.back().time_s - (rest_.front().time_s - rest_.front().dt_s)) / static_cast<double>(rest_.size());
+    filter_.setNoise(withDynamic(ImuNoise::fromSampleVariance(var.head<3>(), var.tail<3>(), dt)));
   }
   rest_.clear();
   rest_.shrink_to_fit();
+  // The held rest samples: still up to the cut, then what the detector says of the motion after it.
+  std::size_t k = 0;
+  moving_in_lookahead_ = 0;
+  for (Pending& p : lookahead_) {
+    if (k < seen) {
+      p.stationary = k < still;
+      if (k >= still && !useResidual()) p.detection = detector_->update(calibrated(p.raw, true));
+    }
+    if (!p.stationary) ++moving_in_lookahead_;
+    ++k;
+  }
 }
 
 void Pipeline::fillSigmas() {
@@ -99,20 +198,11 @@ Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
     // The rest's statistics from the fixed calibration only: the filter's estimates move while it
     // converges (a tilt error is taken for an accelerometer bias first), and that movement would count
     // as sensor noise (3x the imu300cc's accelerometer sigma with a 0.5 deg initial tilt error).
+    // Its samples are held (see push) and marked when it ends.
     const ImuSample s = calibrated(raw, false);
     rest_.push_back(s);
-    const Eigen::Matrix<double, 6, 1> y = sampleRates(s);
-    const Eigen::Matrix<double, 6, 1> d = y - rest_mean_;
-    rest_mean_ += d / static_cast<double>(rest_.size());
-    rest_m2_ += d.cwiseProduct(y - rest_mean_);
-    // Aid only once the running noise estimate means something (and is what the filter uses).
-    constexpr std::size_t kMinRestSamples = 20;
-    p.stationary = rest_.size() >= kMinRestSamples;
-    if (!options_.noise && p.stationary) {
-      const Eigen::Matrix<double, 6, 1> var = rest_m2_ / static_cast<double>(rest_.size() - 1);
-      filter_.setNoise(ImuNoise::fromSampleVariance(var.head<3>(), var.tail<3>(), s.dt_s));
-    }
-    if (s.time_s - start_time_s_ >= options_.rest_capture_s) finishRest();
+    p.stationary = true;
+    rest_ended_ = rest_check_->add(s);  // push() finishes the rest once this sample is held too
   } else if (useResidual()) {
     // Detection sees the sample corrected with the sensor errors known now.
     const ImuSample s = calibrated(raw, true);
@@ -164,7 +254,9 @@ void Pipeline::process(const Pending& p, bool zupt) {
 
 void Pipeline::drain(bool all) {
   // Process every sample the look-ahead no longer needs: those more than lookahead_s_ older than the
-  // newest (all of them at the end of input).
+  // newest (all of them at the end of input). Nothing while the start rest is still open: its samples
+  // wait for its verdict (and the levelled attitude).
+  if (!rest_done_ && !all) return;
   while (!lookahead_.empty() &&
          (all || lookahead_.back().raw.time_s - lookahead_.front().raw.time_s >= lookahead_s_)) {
     const Pending p = lookahead_.front();
@@ -181,12 +273,17 @@ const std::vector<PipelineOutput>& Pipeline::push(const ImuSample& raw) {
   const Pending p = detect(raw);
   lookahead_.push_back(p);
   if (!p.stationary) ++moving_in_lookahead_;
+  if (rest_ended_) {
+    rest_ended_ = false;
+    finishRest();
+  }
   drain(false);
   return ready_;
 }
 
 const std::vector<PipelineOutput>& Pipeline::finish() {
   ready_.clear();
+  if (!rest_done_) finishRest();  // the input ended inside the declared rest
   drain(true);
   // The last partial covariance epoch, so the smoother's records cover every output.
   if (options_.aiding != AidingMode::None && filter_.close() && smoother_) smoother_->add(filter_.lastRecord());

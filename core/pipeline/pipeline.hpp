@@ -11,19 +11,24 @@
 // published that much behind the newest sample: push() returns the outputs that became final (none
 // while the look-ahead fills, then one per sample) and finish() flushes the rest at the end of input.
 //
-// Start-of-run rest: unless thresholds and noise figures are given, the first `rest_capture_s` of the
-// run are taken as the operator's still start (the seed's stationary bias window). During it the cart
-// counts as stationary; at its end the detector thresholds (multiplier x rest variance) and, when no
-// noise figures were given, the filter's noise densities (per-axis variance at the sample rate) are
-// set from it.
+// Start-of-run rest: unless thresholds and noise figures are given, the run starts with the operator's
+// still start (the seed's stationary bias window), at most `rest_capture_s` long. It is checked, not
+// assumed (StartRestCheck, core/calib/start_rest.hpp): it ends at the first motion, and only its still
+// part counts. Outputs are held until it has ended; then its still part counts as stationary, the
+// detector thresholds and, when no noise figures were given, the filter's noise densities (per-axis
+// variance at the sample rate) come from it, and with `level_from_rest` so do roll and pitch (and
+// yaw by gyrocompassing when that is feasible and no yaw was given). restReport() says what happened;
+// a still part shorter than `min_rest_s` where the run needs one (levelling, noise) is "refused" there.
 
 #include <deque>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/aiding/error_state_filter.hpp"
 #include "core/aiding/residual_detector.hpp"
 #include "core/aiding/rts_smoother.hpp"
+#include "core/calib/start_rest.hpp"
 #include "core/calib/stationary_detector.hpp"
 #include "core/nav/imu_sample.hpp"
 #include "core/nav/nav_state.hpp"
@@ -59,7 +64,17 @@ struct PipelineOptions {
   double second_opinion_max_ratio = 3.0;
   DetectorOptions detector;
   bool detector_from_rest = true;  // derive the statistical detector's thresholds from the start-of-run rest
-  double rest_capture_s = 5.0;
+  double rest_capture_s = 5.0;     // the declared rest: its longest (its end is detected)
+  double min_rest_s = 1.0;         // a shorter still part is refused where the run needs a rest
+  // Attitude from the rest: roll and pitch by levelling; yaw by gyrocompassing when feasible unless
+  // `user_yaw` (then, and when infeasible, the initial yaw is kept).
+  bool level_from_rest = false;
+  bool user_yaw = false;
+  std::string profile_name = "cart";  // the motion profile that set the defaults (motion_profile.hpp)
+  // Added in quadrature to the filter's white-noise densities (measured or given): errors the profile's
+  // motion adds that the filter does not model (e.g. scale errors on a foot's swing).
+  double dynamic_accel_white_m_s2_sqrt_hz = 0.0;
+  double dynamic_gyro_white_rad_s_sqrt_hz = 0.0;
 
   AidingMode aiding = AidingMode::None;
   AidingOptions aiding_options;
@@ -84,6 +99,24 @@ struct PipelineOutput {
   Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();
 };
 
+// What the start rest was, once it has ended.
+struct RestReport {
+  bool ended = false;
+  double declared_s = 0.0;      // rest_capture_s
+  double still_s = 0.0;         // the still part used
+  std::size_t still_samples = 0;
+  bool motion = false;          // ended by motion before declared_s
+  bool needed = false;          // levelling or noise figures come from it
+  bool refused = false;         // needed, and its still part is shorter than min_rest_s
+  std::string reason;           // the motion that ended it
+  Eigen::Vector3d mean_f_b_m_s2 = Eigen::Vector3d::Zero();  // body frame, after the calibration
+  std::string gravity_advice;   // gravityAxesAdvice(): empty when gravity looks forward-right-down
+  double tilt_vs_initial_rad = 0.0;  // angle between the measured and the initial attitude's gravity
+  bool levelled = false;
+  std::string levelling;        // the alignment verdict
+  EulerAngles attitude;         // the start attitude after the rest
+};
+
 class Pipeline {
  public:
   explicit Pipeline(const PipelineOptions& options);
@@ -97,6 +130,12 @@ class Pipeline {
   const PipelineOutput& current() const { return out_; }
   const PipelineOptions& options() const { return options_; }
   bool restCaptured() const { return rest_done_; }
+  const RestReport& restReport() const { return rest_report_; }
+  // The start state's output (current() before any sample), levelled once the rest has ended: what a
+  // solution file's first row shows.
+  const PipelineOutput& initialOutput() const { return initial_out_; }
+  // The statistical detector in use (null before the rest has ended or with the residual detector alone).
+  const StationaryDetector* detector() const { return detector_ ? &*detector_ : nullptr; }
   const ImuNoise& noise() const { return filter_.noise(); }
   const ErrorStateFilter& filter() const { return filter_; }
 
@@ -117,6 +156,8 @@ class Pipeline {
   void process(const Pending& p, bool zupt);
   void drain(bool all);
   void finishRest();
+  void levelFromRest();
+  ImuNoise withDynamic(ImuNoise n) const;
   void fillSigmas();
 
   PipelineOptions options_;
@@ -130,10 +171,11 @@ class Pipeline {
   double second_still_since_s_ = 0.0;
   ResidualDetector residual_;
   std::vector<ImuSample> rest_;
-  // Running mean and sum of squared deviations of the rest's rates (Welford), for provisional noise.
-  Eigen::Matrix<double, 6, 1> rest_mean_ = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::Matrix<double, 6, 1> rest_m2_ = Eigen::Matrix<double, 6, 1>::Zero();
+  std::optional<StartRestCheck> rest_check_;
+  RestReport rest_report_;
+  PipelineOutput initial_out_;
   bool rest_done_ = false;
+  bool rest_ended_ = false;
   double start_time_s_ = 0.0;
   std::optional<RtsSmoother> smoother_;
   std::deque<Pending> lookahead_;

@@ -1,3 +1,4 @@
 list(APPEND STRAPDOWN_CORE_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/motion_profile.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pipeline.cpp
 )

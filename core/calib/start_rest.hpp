@@ -1,0 +1,85 @@
+#pragma once
+// The still start of a run ("start rest"), checked instead of assumed. The run's first `max_s` seconds
+// are the declared rest (--rest-capture-s); they are cut in blocks of `block_s`, and each new block is
+// tested against the blocks before it, per axis: its variance (chi-square, with a floor on the ratio
+// because a real sensor's block variance moves by 3-10 % from block to block) and its mean (a slow tilt
+// or a turn moves the mean with little variance). The first block that fails ends the rest; the block
+// before it is dropped too (a motion starts before it is detectable), so the still part is what the
+// levelling, the noise figures and the detector thresholds see. A rest whose still part is shorter
+// than `min_still_s` is refused by the callers that need it (see Pipeline::restReport()).
+//
+// Gravity's direction at the rest: forward-right-down reads f = (0, 0, -g) level. When the specific
+// force points to +z the sensor is most likely z-up (most IMUs are); gravityAxesAdvice() names the
+// --axes map that reads it as forward-right-down.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/nav/imu_sample.hpp"
+
+namespace sd {
+
+struct StartRestOptions {
+  double max_s = 5.0;               // the declared rest
+  double block_s = 0.25;            // test unit (at least 8 samples)
+  double min_still_s = 1.0;         // a shorter still part is refused where a rest is needed
+  double false_alarm = 1e-4;        // per block and axis, variance and mean tests each
+  // The variance tests never fire below this ratio (2x in RMS): real motion at the start (a pick-up, a
+  // push) raises the scatter far more, a person standing still reaches 1.7x in RMS (x-io walks).
+  double min_variance_ratio = 4.0;
+  // What a rest may do and still be a rest for levelling and noise figures: a person standing still
+  // sways and settles (x-io's walks, first 2 s: rates up to 1 deg/s RMS with block means moving by
+  // 0.5-1 deg/s, specific force up to 0.1 m/s^2 RMS), a table is bumped. None of it moves the levelling
+  // by more than ~0.3 deg. A block mean must move by more than the floor (2 deg/s is 0.5 deg of
+  // rotation over a block; 0.1 m/s^2 is 0.6 deg of tilt) and the scatter is compared with the
+  // allowance added to the reference's (1 deg/s, 0.1 m/s^2 RMS). A pick-up or a push (rates of
+  // 10-100 deg/s, 0.5-5 m/s^2) is far beyond both.
+  double accel_mean_floor_m_s2 = 0.1;
+  double gyro_mean_floor_rad_s = 2.0 * 3.14159265358979323846 / 180.0;
+  double accel_allowance_m_s2 = 0.1;
+  double gyro_allowance_rad_s = 1.0 * 3.14159265358979323846 / 180.0;
+};
+
+class StartRestCheck {
+ public:
+  StartRestCheck(const StartRestOptions& options, double start_time_s);
+  // Feeds the next sample (rates or increments); true when the rest ended with it: motion was found or
+  // the declared length was reached.
+  bool add(const ImuSample& s);
+  bool ended() const { return ended_; }
+  bool motion() const { return motion_; }              // ended by motion, not by max_s
+  std::size_t stillSamples() const { return still_samples_; }  // the still part: the first N samples
+  double stillSeconds() const { return still_s_; }
+  std::size_t samplesSeen() const { return seen_; }
+  const std::string& reason() const { return reason_; }  // which axis moved at what time
+
+ private:
+  void closeBlock(double block_end_s);
+  void finish(bool motion, std::size_t blocks_kept);
+
+  StartRestOptions options_;
+  double start_s_;
+  bool ended_ = false, motion_ = false;
+  std::size_t seen_ = 0, still_samples_ = 0;
+  double still_s_ = 0.0;
+  std::string reason_;
+  // Current block.
+  std::size_t block_n_ = 0;
+  double block_t0_s_ = 0.0;
+  Eigen::Matrix<double, 6, 1> shift_, b_sum_, b_sq_;
+  bool shift_set_ = false;
+  // Accepted blocks: sample counts and end times, pooled within-block sum of squares and totals.
+  std::vector<std::size_t> block_samples_;
+  std::vector<double> block_end_s_;
+  std::size_t ref_n_ = 0;
+  Eigen::Matrix<double, 6, 1> ref_sum_, ref_ss_;
+};
+
+// Empty when f (the rest's mean specific force in the body frame) looks forward-right-down, i.e. its
+// z component is not positive; otherwise one sentence naming the --axes SPEC that reads the sensor
+// as forward-right-down (e.g. x,-y,-z for a z-up sensor).
+std::string gravityAxesAdvice(const Eigen::Vector3d& mean_f_body_m_s2);
+
+}  // namespace sd

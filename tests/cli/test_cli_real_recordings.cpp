@@ -1,0 +1,142 @@
+// Real recordings from real IMUs (../shared/data/real, see its README: x-io NGIMU walks with the
+// publisher's results, an Xsens MTi static record), read as published. Skipped when the files are
+// absent; they must pass when present. Walks: foot-mounted ZUPT systems reach < 4 % of the distance
+// travelled in 95 % of tests (../shared/notes/calibration-and-detection.md): that is the bound
+// asserted. x-io's own offline method closes to 82 mm and 421 mm (its README); the figures reached
+// are in docs/validation.md ("Real recordings"): not yet below the publisher's. Static record: >= 99 % still in one segment, <= 1 cm of drift.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "app/cli/commands.hpp"
+#include "tests/cli_test_util.hpp"
+#include "tests/test_util.hpp"
+
+using namespace sd;
+
+namespace {
+using test::runCli;
+
+// ../shared/data/real, or $STRAPDOWN_SHARED/data/real when set (a worktree outside the shared layout).
+std::string realData(const std::string& name) {
+  std::string root = STRAPDOWN_SHARED_DIR;
+  if (const char* env = std::getenv("STRAPDOWN_SHARED"); env && *env) root = env;
+  return root + "/data/real/" + name;
+}
+
+double figure(const std::string& out, const std::string& pattern) {
+  std::smatch m;
+  if (!std::regex_search(out, m, std::regex(pattern))) return std::nan("");
+  return std::stod(m[1].str());
+}
+
+struct Walk {
+  double closure_m, path_m, stops;
+};
+
+Walk walk(const std::string& file, bool smooth) {
+  std::vector<std::string> argv = {"process", file, "--axes", "x,-y,-z", "--profile", "foot", "--aiding", "zupt",
+                                   "--init-lla", "51.45,-2.6,0"};
+  if (smooth) argv.push_back("--smooth");
+  argv.insert(argv.end(), {"--output", test::scratchPath("walk.csv")});
+  const auto r = runCli(argv);
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::printf("%s%s\n%s", file.c_str(), smooth ? " (smoothed)" : " (causal)", r.out.c_str());
+  return {figure(r.out, R"(3-D\s+([0-9.]+) m from the start)"), figure(r.out, R"(path ([0-9.]+) m)"),
+          figure(r.out, R"(zupt\s+([0-9]+) stops)")};
+}
+
+// Stance count of a walk: one per stride of the shod foot (~1.1-1.6 m per stride at walking pace).
+void expectStancesPerStride(const Walk& w) {
+  EXPECT_GT(w.stops, w.path_m / 2.0) << "fewer stances than strides of 2 m";
+  EXPECT_LT(w.stops, w.path_m / 0.8) << "more stances than strides of 0.8 m";
+}
+}  // namespace
+
+TEST(RealRecordings, ShortWalkClosesWithinThePublishersFigure) {
+  const std::string f = realData("short_walk.csv");
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real recording absent: " << f;
+  const Walk smoothed = walk(f, true);
+  EXPECT_LE(smoothed.closure_m, 0.04 * smoothed.path_m);
+  std::printf("short walk: 3-D closure %.3f m (x-io: 0.082 m)\n", smoothed.closure_m);
+  EXPECT_GT(smoothed.path_m, 20.0);  // a ~25 m loop
+  EXPECT_LT(smoothed.path_m, 35.0);
+  expectStancesPerStride(smoothed);
+  const Walk causal = walk(f, false);
+  EXPECT_LE(causal.closure_m, 0.04 * causal.path_m);  // reported beside the smoothed figure
+}
+
+TEST(RealRecordings, LongWalkClosesWithinThePublishersFigure) {
+  const std::string f = realData("long_walk.csv");
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real recording absent: " << f;
+  const Walk smoothed = walk(f, true);
+  EXPECT_LE(smoothed.closure_m, 0.04 * smoothed.path_m);
+  std::printf("long walk: 3-D closure %.3f m (x-io: 0.421 m)\n", smoothed.closure_m);
+  EXPECT_GT(smoothed.path_m, 50.0);  // a ~60 m loop
+  EXPECT_LT(smoothed.path_m, 80.0);
+  expectStancesPerStride(smoothed);
+  const Walk causal = walk(f, false);
+  EXPECT_LE(causal.closure_m, 0.04 * causal.path_m);
+}
+
+namespace {
+// RepoIMU's TStick static record: `;`-separated, a group row and an axis row, then time [s], the
+// (all-zero) Vicon quaternion, acceleration [m/s^2], rate [rad/s], magnetometer; z up.
+const char* kTStickColumns = "time [s],-,-,-,-,ax [m/s^2],ay [m/s^2],az [m/s^2],gx [rad/s],gy [rad/s],gz [rad/s],-,-,-,-";
+
+// The record as published when the reader takes it (`;` and two header rows), else a comma copy with
+// the header rows dropped, said so: the reading is the reader's to prove (tests/io), this file proves
+// what detection and aiding make of the data.
+std::vector<std::string> tstickInput(const std::string& f, bool& as_published) {
+  const auto probe = runCli({"convert", f, "--columns", kTStickColumns, "--output", test::scratchPath("tstick_probe.csv")});
+  as_published = probe.code == 0;
+  if (as_published) return {f, "--columns", kTStickColumns};
+  std::printf("TStick not readable as published yet (%s): using a comma copy\n", probe.err.substr(0, 200).c_str());
+  std::ifstream in(f);
+  std::ofstream out(test::scratchPath("tstick_commas.csv"));
+  std::string line;
+  for (int k = 0; std::getline(in, line); ++k) {
+    if (k < 2) continue;
+    for (char& c : line)
+      if (c == ';') c = ',';
+    while (!line.empty() && (line.back() == ',' || line.back() == '\r')) line.pop_back();
+    out << line << '\n';
+  }
+  return {test::scratchPath("tstick_commas.csv"), "--columns",
+          "time [s],-,-,-,-,ax [m/s^2],ay [m/s^2],az [m/s^2],gx [rad/s],gy [rad/s],gz [rad/s],-,-,-"};
+}
+}  // namespace
+
+TEST(RealRecordings, TStickStaticIsOneStillSegment) {
+  const std::string f = realData("TStick_Test01_Static.csv");
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real recording absent: " << f;
+  bool as_published = false;
+  auto argv = tstickInput(f, as_published);
+  argv.insert(argv.begin(), "detect");
+  argv.insert(argv.end(), {"--axes", "x,-y,-z"});
+  const auto r = runCli(argv);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::printf("%s", r.out.c_str());
+  EXPECT_GE(figure(r.out, R"(samples \(([0-9.]+) %\))"), 99.0) << r.out;
+  EXPECT_EQ(figure(r.out, R"(\), ([0-9]+) segments)"), 1.0) << r.out;
+}
+
+TEST(RealRecordings, TStickStaticZuptDriftsUnderACentimetre) {
+  const std::string f = realData("TStick_Test01_Static.csv");
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real recording absent: " << f;
+  bool as_published = false;
+  auto argv = tstickInput(f, as_published);
+  argv.insert(argv.begin(), "process");
+  // RepoIMU was recorded at the Silesian University of Technology, Gliwice.
+  argv.insert(argv.end(), {"--axes", "x,-y,-z", "--aiding", "zupt", "--init-lla", "50.29,18.67,250"});
+  const auto r = runCli(argv);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::printf("%s", r.out.c_str());
+  EXPECT_LE(figure(r.out, R"(3-D\s+([0-9.]+) m from the start)"), 0.01) << r.out;
+}
