@@ -90,8 +90,8 @@ namespace {
 // (all-zero) Vicon quaternion, acceleration [m/s^2], rate [rad/s], magnetometer; z up.
 const char* kTStickColumns = "time [s],-,-,-,-,ax [m/s^2],ay [m/s^2],az [m/s^2],gx [rad/s],gy [rad/s],gz [rad/s],-,-,-,-";
 
-// The record as published when the reader takes it (`;` and two header rows), else a comma copy with
-// the header rows dropped, said so: the reading is the reader's to prove (tests/io), this file proves
+// The record as published when the reader takes it (`;` and two header rows, with --columns), else a
+// comma copy whose header row names the columns, said so: the reading is the reader's to prove (tests/io), this file proves
 // what detection and aiding make of the data.
 std::vector<std::string> tstickInput(const std::string& f, bool& as_published) {
   const auto probe = runCli({"convert", f, "--columns", kTStickColumns, "--output", test::scratchPath("tstick_probe.csv")});
@@ -100,6 +100,7 @@ std::vector<std::string> tstickInput(const std::string& f, bool& as_published) {
   std::printf("TStick not readable as published yet (%s): using a comma copy\n", probe.err.substr(0, 200).c_str());
   std::ifstream in(f);
   std::ofstream out(test::scratchPath("tstick_commas.csv"));
+  out << "time [s],-,-,-,-,ax [m/s^2],ay [m/s^2],az [m/s^2],gx [rad/s],gy [rad/s],gz [rad/s],-,-,-\n";
   std::string line;
   for (int k = 0; std::getline(in, line); ++k) {
     if (k < 2) continue;
@@ -108,8 +109,7 @@ std::vector<std::string> tstickInput(const std::string& f, bool& as_published) {
     while (!line.empty() && (line.back() == ',' || line.back() == '\r')) line.pop_back();
     out << line << '\n';
   }
-  return {test::scratchPath("tstick_commas.csv"), "--columns",
-          "time [s],-,-,-,-,ax [m/s^2],ay [m/s^2],az [m/s^2],gx [rad/s],gy [rad/s],gz [rad/s],-,-,-"};
+  return {test::scratchPath("tstick_commas.csv")};
 }
 }  // namespace
 
