@@ -84,6 +84,11 @@ DetectorOptions detectOptions(const Args& args, const std::vector<ImuSample>& sa
     if (!(o.glrt_gamma > 0)) throw UsageError("--gamma: must be positive");
     o.false_alarm = 0.0;
   }
+  // An explicit threshold is what it says (M x the rest's variance, gamma): no motion allowance on top.
+  if (args.has("multiplier") || args.has("gamma")) {
+    o.glrt_motion_sigma_accel_m_s2 = 0.0;
+    o.glrt_motion_sigma_gyro_rad_s = 0.0;
+  }
   o.min_hold_s = args.number("hold", o.min_hold_s);
   if (!(o.min_hold_s >= 0.0)) throw UsageError("--hold: must not be negative");
   o.enter_factor = args.number("enter-factor", o.enter_factor);

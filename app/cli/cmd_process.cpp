@@ -132,6 +132,11 @@ int reportRest(Io io, const std::string& input, const Pipeline& p) {
                   r.still_s, r.declared_s, r.reason.c_str());
     io.err << buf;
   }
+  if (!r.motion && r.still_s < r.declared_s - 0.5) {
+    std::snprintf(buf, sizeof buf, "strapdown process: notice: the input ended inside the declared rest: %.2f s of %.2g s used\n",
+                  r.still_s, r.declared_s);
+    io.err << buf;
+  }
   if (!r.gravity_advice.empty()) io.err << "strapdown process: warning: " << r.gravity_advice << '\n';
   if (r.levelled) {
     std::snprintf(buf, sizeof buf, "levelled     roll %.3f  pitch %.3f  yaw %.3f deg from the %.2f s start rest: %s\n",

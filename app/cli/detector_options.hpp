@@ -75,11 +75,13 @@ inline void stationarityOptionsFrom(const Args& args, PipelineOptions& o) {
     o.detector.multiplier = args.number("multiplier", 0.0);
     if (!(o.detector.multiplier > 0.0)) throw UsageError("--multiplier: must be positive");
     o.detector.false_alarm = 0.0;  // an explicit threshold wins over the false-alarm rate
+    o.detector.glrt_motion_sigma_accel_m_s2 = o.detector.glrt_motion_sigma_gyro_rad_s = 0.0;  // and means what it says
   }
   if (args.has("gamma")) {
     o.detector.glrt_gamma = args.number("gamma", 0.0);
     if (!(o.detector.glrt_gamma > 0.0)) throw UsageError("--gamma: must be positive");
     o.detector.false_alarm = 0.0;
+    o.detector.glrt_motion_sigma_accel_m_s2 = o.detector.glrt_motion_sigma_gyro_rad_s = 0.0;
   }
   if (args.has("hold")) {
     const double h = args.number("hold", 0.0);

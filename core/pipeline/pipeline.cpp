@@ -121,7 +121,8 @@ void Pipeline::finishRest() {
   rr.still_samples = still;
   rr.still_s = still > 0 ? rest_[still - 1].time_s - (rest_.front().time_s - rest_.front().dt_s) : 0.0;
   rr.reason = rest_check_ ? rest_check_->reason() : std::string();
-  rr.refused = rr.needed && (rr.still_s < options_.min_rest_s - 1e-9 || still < 2);
+  // Refused only when motion cut it short: an input that ends inside a still rest keeps what it has.
+  rr.refused = rr.needed && motion && (rr.still_s < options_.min_rest_s - 1e-9 || still < 2);
   rest_.resize(still);
   levelFromRest();
   if (!options_.aiding_options.zaru && options_.aiding != AidingMode::None && rest_.size() >= 2) {

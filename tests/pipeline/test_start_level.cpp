@@ -105,6 +105,10 @@ TEST(StartLevel, ARestTooShortIsRefusedWhereNeeded) {
   ASSERT_TRUE(r.rest.ended);
   EXPECT_TRUE(r.rest.needed);
   EXPECT_TRUE(r.rest.refused) << r.rest.still_s;
+  // An input that ends inside a still rest is not refused: it keeps what it has.
+  const LevelRun short_still = run(tilted(0.5, 1e9), options(true));
+  EXPECT_FALSE(short_still.rest.refused);
+  EXPECT_FALSE(short_still.rest.motion);
   // Not needed (attitude and noise given): cut, not refused.
   PipelineOptions o = options(false);
   o.noise = ImuNoise{};
