@@ -52,6 +52,7 @@ void applyMotionProfile(MotionProfile profile, PipelineOptions& o) {
   const double gyro_dyn = kGyroScaleError * kSwingRateRms_rad_s * std::sqrt(kSwing_s);
   o.dynamic_accel_white_m_s2_sqrt_hz = accel_dyn;
   o.dynamic_gyro_white_rad_s_sqrt_hz = gyro_dyn;
+  o.gaps.bounds = MotionBounds::foot();  // what a foot can do across a link gap (gap_guard.hpp)
 }
 
 }  // namespace sd
