@@ -42,7 +42,8 @@ GapCheck GapGuard::check(const ImuSample& s) {
     return c;
   }
   const double t = typical_dt_s_;
-  const bool gap = s.has(sample_flags::kGap) ? s.dt_s > 1.5 * t : s.dt_s > options_.jump_factor * t;
+  const bool gap = (s.has(sample_flags::kGap) ? s.dt_s > 1.5 * t : s.dt_s > options_.jump_factor * t) &&
+                   s.dt_s - t > options_.min_gap_s;
   if (!gap) {
     typical_dt_s_ += 0.05 * (s.dt_s - typical_dt_s_);  // follows a slow clock drift, ignores jitter
     return c;

@@ -41,6 +41,10 @@ struct GapOptions {
   // An interval without the gap flag longer than this many typical intervals is a gap too (a jump in a
   // file's time stamps); a flagged sample is a gap once its interval exceeds 1.5 typical intervals.
   double jump_factor = 3.0;
+  // A few dropped samples are no link gap: shorter than this, the sample is integrated over its whole
+  // interval as before (rate x dt), which costs less than restarting the detectors and the look-ahead
+  // (a foot-mounted log drops 1-6 samples at 400 Hz about once a step).
+  double min_gap_s = 0.05;
   double still_window_s = 0.5;     // samples held after a long gap to decide still or moving
   double still_false_alarm = 1e-3; // probability that a still body's window is called moving
 };

@@ -48,7 +48,7 @@ TEST(CliDetect, BadInputs) {
   EXPECT_NE(r.err.find("--rest: expected T0:T1"), std::string::npos) << r.err;
   r = runCli({"detect", test::scratchPath("missing.txt")});
   EXPECT_EQ(r.code, cli::kExitInput);
-  EXPECT_NE(r.err.find("missing.txt: cannot open file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing.txt: cannot open: No such file or directory"), std::string::npos) << r.err;
   r = runCli({"detect", "--help"});
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("examples:"), std::string::npos);

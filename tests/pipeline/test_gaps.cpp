@@ -79,8 +79,20 @@ double horizontalOffset(const NavState& a, const NavState& b) {
 }
 }  // namespace
 
-TEST(GapGuard, FindsFlaggedGapsAndTimeJumpsAndTrimsTheSampleAfter) {
+TEST(GapGuard, FewDroppedSamplesAreNoGap) {
+  // Shorter than min_gap_s (0.05 s): integrated over the whole interval, no restart.
   GapGuard g{GapOptions{}};
+  const Eigen::Vector3d w(0.01, -0.02, 0.03), f(0.1, 0.2, -9.8);
+  double t = 0.0;
+  for (int k = 0; k < 50; ++k) g.check(rateSample(t += kT, kT, w, f));
+  EXPECT_FALSE(g.check(rateSample(t += 6 * kT, 6 * kT, w, f, sample_flags::kGap)).gap());
+  EXPECT_TRUE(g.check(rateSample(t += 0.2, 0.2, w, f, sample_flags::kGap)).gap());
+}
+
+TEST(GapGuard, FindsFlaggedGapsAndTimeJumpsAndTrimsTheSampleAfter) {
+  GapOptions no_minimum;
+  no_minimum.min_gap_s = 0.0;  // the classification by intervals alone
+  GapGuard g{no_minimum};
   const Eigen::Vector3d w(0.01, -0.02, 0.03), f(0.1, 0.2, -9.8);
   double t = 0.0;
   for (int k = 0; k < 50; ++k) {
