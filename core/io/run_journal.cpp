@@ -330,7 +330,7 @@ void setMember(JsonValue& root, const std::string& key, JsonValue v) {
       return;
     }
   }
-  root.members.emplace_back(key, std::move(v));
+  root.members.push_back({key, std::move(v)});
 }
 }  // namespace
 
@@ -362,8 +362,8 @@ bool readRunSession(const std::string& dir, RunJsonContent& meta, SessionJournal
   if (journal.calibration_applied || !journal.captures.empty()) {
     std::vector<JsonMember> cal;
     if (journal.calibration_applied) {
-      cal.emplace_back("applied_gyro_bias_rad_s", jsonVector(journal.calibration_applied->first));
-      cal.emplace_back("applied_accel_bias_m_s2", jsonVector(journal.calibration_applied->second));
+      cal.push_back({"applied_gyro_bias_rad_s", jsonVector(journal.calibration_applied->first)});
+      cal.push_back({"applied_accel_bias_m_s2", jsonVector(journal.calibration_applied->second)});
     }
     JsonValue captures;
     captures.type = JsonValue::Type::Array;
@@ -374,7 +374,7 @@ bool readRunSession(const std::string& dir, RunJsonContent& meta, SessionJournal
                                            {"gyro_bias_rad_s", jsonVector(c.gyro_bias_rad_s)},
                                            {"accel_bias_m_s2", jsonVector(c.accel_bias_m_s2)}}));
     }
-    cal.emplace_back("captures", std::move(captures));
+    cal.push_back({"captures", std::move(captures)});
     setMember(root, "calibration", jsonObject(std::move(cal)));
   }
   if (journal.detector) {
@@ -385,8 +385,8 @@ bool readRunSession(const std::string& dir, RunJsonContent& meta, SessionJournal
         {"multiplier", jsonNumberValue(d.multiplier)},
         {"thresholds_from_rest", jsonBoolValue(d.thresholds_from_rest)}};
     if (!d.thresholds_from_rest) {
-      t.emplace_back("gyro_var_rad2_s2", jsonVector(d.gyro_var_rad2_s2));
-      t.emplace_back("accel_var_m2_s4", jsonVector(d.accel_var_m2_s4));
+      t.push_back({"gyro_var_rad2_s2", jsonVector(d.gyro_var_rad2_s2)});
+      t.push_back({"accel_var_m2_s4", jsonVector(d.accel_var_m2_s4)});
     }
     setMember(root, "thresholds", jsonObject(std::move(t)));
   }
