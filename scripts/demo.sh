@@ -16,7 +16,7 @@ if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
 fi
 echo "no display: processing the demo run headless (strapdown process)"
 cmake --build --preset release -j "$(nproc)" --target strapdown
-./build/release/app/strapdown process "$demo" --init-lla "$start" --aiding zupt+nhc --smooth \
+./build/release/app/strapdown process "$demo" --init-lla "$start" --init-rpy 0,0,0 --aiding zupt+nhc --smooth \
   --output build/demo_solution.csv
 echo "solution: build/demo_solution.csv; error against $truth:"
 if command -v python3 >/dev/null; then
