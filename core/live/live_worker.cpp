@@ -24,6 +24,25 @@ constexpr std::int64_t kIdleHealthPeriodNs = 500'000'000;
 constexpr std::size_t kMaxPendingSamples = 65536;
 // ... nor ahead of the disk by more than this many samples (a live device cannot be held; a file can).
 constexpr std::uint64_t kMaxRecorderBacklog = 65536;
+
+// A source's counters into the health report and, when recording, into the run's counters.
+void takeCounters(const SourceCounters& c, LiveHealth& health, RunRecorder* recorder) {
+  health.bytes = c.bytes;
+  health.lost_packets = c.lost_packets;
+  health.checksum_failures = c.checksum_failures;
+  health.resyncs = c.resyncs;
+  health.timestamp_anomalies = c.timestamp_anomalies;
+  health.link_losses = c.link_losses;
+  if (!recorder) return;
+  RunCounters rc;
+  rc.lost_packets = c.lost_packets;
+  rc.checksum_failures = c.checksum_failures;
+  rc.resyncs = c.resyncs;
+  rc.timestamp_anomalies = c.timestamp_anomalies;
+  rc.link_losses = c.link_losses;
+  recorder->setCounters(rc);
+}
+
 }  // namespace
 
 const char* linkStateName(LinkState s) {
@@ -349,23 +368,9 @@ void LiveWorker::shutdown() {
 void LiveWorker::publishTextCounters() {
   if (!text_) return;
   const SourceCounters c = text_->counters();
-  health_.bytes = c.bytes;
-  health_.lost_packets = c.lost_packets;
-  health_.checksum_failures = c.checksum_failures;
-  health_.resyncs = c.resyncs;
-  health_.timestamp_anomalies = c.timestamp_anomalies;
-  health_.link_losses = c.link_losses;
+  takeCounters(c, health_, recorder_.get());
   health_.bad_lines = c.bad_lines;
-  if (recorder_) {
-    RunCounters rc;
-    rc.lost_packets = c.lost_packets;
-    rc.checksum_failures = c.checksum_failures;
-    rc.resyncs = c.resyncs;
-    rc.timestamp_anomalies = c.timestamp_anomalies;
-    rc.link_losses = c.link_losses;
-    recorder_->setCounters(rc);
-    recorder_->setSection("text_source", text_->sectionJson());
-  }
+  if (recorder_) recorder_->setSection("text_source", text_->sectionJson());
 }
 
 void LiveWorker::publish(bool final) {
@@ -380,22 +385,7 @@ void LiveWorker::publish(bool final) {
   }
 #ifdef STRAPDOWN_LIVE_HAVE_SERIAL
   if (serial_) {
-    const SourceCounters c = serial_->counters();
-    health_.bytes = c.bytes;
-    health_.lost_packets = c.lost_packets;
-    health_.checksum_failures = c.checksum_failures;
-    health_.resyncs = c.resyncs;
-    health_.timestamp_anomalies = c.timestamp_anomalies;
-    health_.link_losses = c.link_losses;
-    if (recorder_) {
-      RunCounters rc;
-      rc.lost_packets = c.lost_packets;
-      rc.checksum_failures = c.checksum_failures;
-      rc.resyncs = c.resyncs;
-      rc.timestamp_anomalies = c.timestamp_anomalies;
-      rc.link_losses = c.link_losses;
-      recorder_->setCounters(rc);
-    }
+    takeCounters(serial_->counters(), health_, recorder_.get());
   }
 #endif
   publishTextCounters();
