@@ -1,5 +1,6 @@
 #include "ui/session_journal.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -46,6 +47,12 @@ std::vector<JournalEntry> settingsEntries(const SettingsPanel* p) {
       .vector3("gyro_var_rad2_s2", p->gyroVarThreshold_rad2_s2())
       .vector3("accel_var_m2_s4", p->accelVarThreshold_m2_s4());
   out.push_back(detector);
+  JournalEntry mount("mount");
+  mount.number("roll_deg", fieldValue(p, "mount_roll"))
+      .number("pitch_deg", fieldValue(p, "mount_pitch"))
+      .number("yaw_deg", fieldValue(p, "mount_yaw"))
+      .flag("estimate", p->estimateMountBox()->isEnabled() && p->estimateMountBox()->isChecked());
+  out.push_back(mount);
   JournalEntry cal("calibration_applied");
   cal.vector3("gyro_bias_rad_s", p->gyroBias_rad_s()).vector3("accel_bias_m_s2", p->accelBias_m_s2());
   out.push_back(cal);
@@ -207,6 +214,11 @@ void applyJournalToWindow(const SessionJournal& j, SettingsPanel* panel, Annotat
       if (d.accel_var_m2_s4[i] > 0.0)
         panel->field(QString::fromLatin1(names[i + 3]))->setText(QString::number(d.accel_var_m2_s4[i], 'g', 12));
     }
+  }
+  if (j.mount_rpy_deg) {
+    const auto& m = *j.mount_rpy_deg;
+    panel->setMount(m[0], m[1], m[2]);
+    panel->estimateMountBox()->setChecked(j.estimate_mount);
   }
   if (j.calibration_applied) panel->setCalibration(j.calibration_applied->first, j.calibration_applied->second);
   for (const JournalAnnotation& a : j.annotations) {

@@ -300,8 +300,9 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
   if (pipeline) {
     if (const int rc = emit(pipeline->finish()); rc >= 0) return rc;
     smoothed = smooth && pipeline->smooth(kept);
-    if (smooth && !smoothed && pipeline->gaps() > 0) {
-      io.err << "strapdown process: --smooth: not across link gaps; the forward solution is written\n";
+    if (smooth && !smoothed) {
+      io.err << "strapdown process: --smooth: the smoother does not cover every output; the forward solution is "
+                "written\n";
     }
     if (smooth) {
       for (const auto& o : kept) {

@@ -54,12 +54,21 @@ std::vector<SmoothedEpoch> RtsSmoother::smooth() const {
   // Backward over the epochs: error just after each epoch's injection and its variances.
   std::vector<ErrorVector> e(n), var(n);
   std::vector<PositionUncertainty> pos(n);
-  KeptMatrix ps_next = keptBlock(records_[n - 1].P_post);
-  KeptVector e_next = KeptVector::Zero();
-  e[n - 1].setZero();
-  var[n - 1] = records_[n - 1].P_post.diagonal();
-  pos[n - 1] = positionUncertainty(posAttBlock(records_[n - 1].P_post), records_[n - 1].r_n_m);
-  for (std::size_t k = n - 1; k-- > 0;) {
+  std::vector<bool> last_of_stretch(n, false);
+  last_of_stretch[n - 1] = true;
+  for (std::size_t s : starts_)
+    if (s > 0) last_of_stretch[s - 1] = true;
+  KeptMatrix ps_next;
+  KeptVector e_next;
+  for (std::size_t k = n; k-- > 0;) {
+    if (last_of_stretch[k]) {  // the forward estimate is the smoothed one
+      e_next.setZero();
+      ps_next = keptBlock(records_[k].P_post);
+      e[k].setZero();
+      var[k] = records_[k].P_post.diagonal();
+      pos[k] = positionUncertainty(posAttBlock(records_[k].P_post), records_[k].r_n_m);
+      continue;
+    }
     const FilterRecord& next = records_[k + 1];  // holds the propagation k -> k+1
     const ErrorCovariance& p = records_[k].P_post;
     const ErrorCovariance phi_p = p + next.dt_s * applyErrorDynamics(next, p);  // Phi P = Cov(x_k+1, x_k)

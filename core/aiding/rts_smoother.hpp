@@ -31,6 +31,19 @@ class RtsSmoother {
     records_.push_back(r);
     outputs_ += r.samples;
   }
+  // The filter restarted at a link gap (ErrorStateFilter::restart; `r` is its lastRecord() then, holding
+  // the new covariance). The backward pass cannot follow a covariance reset, so each stretch between
+  // restarts is smoothed on its own: its last epoch is terminal, and the next epoch propagates from `r`.
+  void restart(FilterRecord r) {
+    r.samples = 0;
+    r.dx_injected.setZero();
+    if (!records_.empty() && starts_.back() == records_.size() - 1) {
+      records_.back() = r;  // no epoch since the stretch began (a gap, then re-levelling at once)
+      return;
+    }
+    if (!records_.empty()) starts_.push_back(records_.size());
+    records_.push_back(r);
+  }
   std::size_t epochs() const { return records_.size(); }
   // Outputs the records cover (the sum of their sample counts).
   std::size_t outputs() const { return outputs_; }
@@ -39,6 +52,7 @@ class RtsSmoother {
 
  private:
   std::vector<FilterRecord> records_;
+  std::vector<std::size_t> starts_{0};  // first record of each stretch between restarts
   std::size_t outputs_ = 0;
 };
 

@@ -113,6 +113,7 @@ std::string foldEntry(const JsonValue& e, SessionJournal& j) {
     for (double v : rpy)
       if (!std::isfinite(v)) return "mount: needs roll_deg, pitch_deg, yaw_deg";
     j.mount_rpy_deg = rpy;
+    j.estimate_mount = boolAt(e, "estimate", false);
   } else if (kind == "annotation_add" || kind == "annotation_edit") {
     JournalAnnotation a;
     a.id = static_cast<std::uint64_t>(numberAt(e, "id", 0.0));
@@ -264,6 +265,11 @@ void applyJournal(const SessionJournal& j, PipelineOptions& o) {
     o.initial.vel_n_m_s = {i.vel_n_m_s[0], i.vel_n_m_s[1], i.vel_n_m_s[2]};
     o.initial.setAttitude({units::degToRad(i.roll_deg), units::degToRad(i.pitch_deg), units::degToRad(i.yaw_deg)});
   }
+  if (j.mount_rpy_deg) {
+    const auto& m = *j.mount_rpy_deg;
+    o.mount = {units::degToRad(m[0]), units::degToRad(m[1]), units::degToRad(m[2])};
+    o.aiding_options.estimate_mount = j.estimate_mount;
+  }
   if (j.calibration_applied) {
     o.gyro_bias_rad_s = j.calibration_applied->first;
     o.accel_bias_m_s2 = j.calibration_applied->second;
@@ -400,7 +406,8 @@ bool readRunSession(const std::string& dir, RunJsonContent& meta, SessionJournal
   if (journal.mount_rpy_deg) {
     const auto& m = *journal.mount_rpy_deg;
     setMember(root, "mount", jsonObject({{"roll_deg", jsonNumberValue(m[0])}, {"pitch_deg", jsonNumberValue(m[1])},
-                                         {"yaw_deg", jsonNumberValue(m[2])}}));
+                                         {"yaw_deg", jsonNumberValue(m[2])},
+                                         {"estimated", jsonBoolValue(journal.estimate_mount)}}));
   }
   JsonValue notes;
   notes.type = JsonValue::Type::Array;

@@ -112,9 +112,12 @@ struct SessionJournal {
   // Applied calibration; zero biases mean "cleared".
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> calibration_applied;  // gyro rad/s, accel m/s^2
   std::vector<JournalCapture> captures;  // every capture, in order
-  // Written by the helpers that own --axes / --mount-rpy; kept here, applied by their code.
+  // The sensor-to-body axes the source applied before recording (so the recorded samples are in body
+  // axes already): reported, never applied again.
   std::optional<std::string> axes;
+  // The IMU's attitude on the vehicle (PipelineOptions::mount), and whether the filter estimated it.
   std::optional<std::array<double, 3>> mount_rpy_deg;
+  bool estimate_mount = false;
   std::vector<JournalAnnotation> annotations;  // in the order they were added
   std::vector<std::string> problems;           // "journal.jsonl:LINE: reason" for each skipped line
 };
@@ -123,8 +126,8 @@ struct SessionJournal {
 // false only when it exists and cannot be read (`error` set). Bad lines are skipped into `problems`.
 bool readRunJournal(const std::string& dir, SessionJournal& out, std::string& error);
 
-// Puts the folded initial state, calibration, aiding and detector settings into `o` (what is absent
-// is left as it is).
+// Puts the folded initial state, mount, calibration, aiding and detector settings into `o` (what is
+// absent is left as it is).
 void applyJournal(const SessionJournal& j, PipelineOptions& o);
 
 // A run folder as the window left it: run.json (`meta`) with the journal folded in (`journal`). In

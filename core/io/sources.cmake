@@ -14,6 +14,7 @@ list(APPEND STRAPDOWN_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/dmu_protocol.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dmu_decoder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dmu_file_reader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/plausible_range.cpp
   ${CMAKE_CURRENT_LIST_DIR}/text_sample_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/gyroview_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/csv_columns.cpp

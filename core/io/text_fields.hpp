@@ -36,6 +36,17 @@ inline std::size_t splitFields(std::string_view line, std::string_view* out, std
   return n;
 }
 
+// The length of a row's last field (its sign not counted), for the truncated-last-line rule: a writer
+// cut off inside the last number leaves a shorter field that still parses ("0.83122" -> "0.83").
+inline std::size_t lastFieldLength(std::string_view line) {
+  while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r')) line.remove_suffix(1);
+  std::size_t i = line.size();
+  while (i > 0 && !isSeparator(line[i - 1])) --i;
+  std::size_t n = line.size() - i;
+  if (n > 0 && (line[i] == '-' || line[i] == '+')) --n;  // "-0.49" and "0.83" are equally complete
+  return n;
+}
+
 // A field as messages echo it: whole when short, else its first 40 bytes and its length, so a 10 MB
 // token makes a one-line message (control bytes as '?', so a message stays one line).
 inline std::string echo(std::string_view field) {

@@ -3,19 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
-namespace sd {
+#include "core/io/text_fields.hpp"
 
-namespace {
-// The last field of a row (after its last separator), for the truncated-last-line check.
-std::size_t lastFieldLength(std::string_view line) {
-  while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r')) line.remove_suffix(1);
-  std::size_t i = line.size();
-  while (i > 0 && line[i - 1] != ' ' && line[i - 1] != '\t' && line[i - 1] != ',' && line[i - 1] != ';') --i;
-  std::size_t n = line.size() - i;
-  if (n > 0 && (line[i] == '-' || line[i] == '+')) --n;  // "-0.49" and "0.83" are equally complete
-  return n;
-}
-}  // namespace
+namespace sd {
 
 TextSampleReader::TextSampleReader(const std::string& path, ErrorPolicy policy) : lines_(path) {
   source_name_ = path;
@@ -27,36 +17,6 @@ void TextSampleReader::setTimeBase(TimeBase base, double rate_hz, bool stamps_in
   base_ = base;
   rate_hz_ = rate_hz;
   stamps_in_file_ = stamps_in_file;
-}
-
-bool TextSampleReader::plausible(const ImuSample& s, double dt_s, std::string& why) const {
-  char buf[200];
-  if (!(std::abs(s.time_s) <= range_.max_abs_time_s)) {
-    std::snprintf(buf, sizeof buf, "implausible time %.6g s (beyond %.3g s)", s.time_s, range_.max_abs_time_s);
-    why = buf;
-    return false;
-  }
-  Eigen::Vector3d w = s.gyro_rad_s, f = s.accel_m_s2;
-  if (!rates_) {
-    if (!(dt_s > 0.0)) return true;  // the first row of an increments file: checked once its interval is known
-    w = s.dtheta_rad / dt_s;
-    f = s.dvel_m_s / dt_s;
-  }
-  const double wmax = w.cwiseAbs().maxCoeff(), fmax = f.cwiseAbs().maxCoeff();
-  if (!(wmax <= range_.max_rate_rad_s)) {
-    // In rad/s: 1e308 rad/s in deg/s would print as inf.
-    std::snprintf(buf, sizeof buf, "implausible angular rate %.3g rad/s (no IMU reads beyond %.3g deg/s)", wmax,
-                  range_.max_rate_rad_s * 57.29577951308232);
-    why = buf;
-    return false;
-  }
-  if (!(fmax <= range_.max_accel_m_s2)) {
-    std::snprintf(buf, sizeof buf, "implausible acceleration %.3g m/s^2 (no IMU reads beyond %.3g m/s^2)", fmax,
-                  range_.max_accel_m_s2);
-    why = buf;
-    return false;
-  }
-  return true;
 }
 
 bool TextSampleReader::nextCandidate(Row_& r) {
@@ -83,7 +43,7 @@ bool TextSampleReader::nextCandidate(Row_& r) {
     }
     // A writer cut off inside the last number leaves a shorter field that still parses ("0.83122"
     // -> "0.83"): an unterminated last line whose last field is shorter than the row before's is cut.
-    const std::size_t last_len = lastFieldLength(line);
+    const std::size_t last_len = text::lastFieldLength(line);
     if (lines_.lastLineUnterminated() && prev_last_field_len_ > 0 && last_len < prev_last_field_len_) {
       if (!report({source_name_, lines_.lineNumber(), lines_.lineOffset(),
                    "truncated last line: its last number has " + std::to_string(last_len) +
@@ -123,7 +83,7 @@ bool TextSampleReader::nextCandidate(Row_& r) {
       counter_prev_ = c;
       s.time_s = (c + counter_offset_ - counter_first_) / rate_hz_;
     }
-    if (!plausible(s, 0.0, reason)) {
+    if (!plausibleSample(s, rates_, 0.0, range_, reason)) {
       if (!problem(reason)) return false;
       continue;
     }
@@ -154,45 +114,32 @@ void TextSampleReader::reportIndexTime() {
 
 bool TextSampleReader::readRow(Row_& r) {
   while (nextCandidate(r)) {
-    const std::uint64_t line = r.line;
-    auto problem = [&](const std::string& why) { return report({source_name_, line, r.offset, why}); };
+    auto problem = [&](const std::string& why) { return report({source_name_, r.line, r.offset, why}); };
     ImuSample& s = r.s;
-    char buf[240];
-    if (started_ && !(s.time_s > last_time_s_)) {
-      std::snprintf(buf, sizeof buf, "%s %.9g s after %.9g s",
-                    s.time_s == last_time_s_ ? "duplicate time" : "time goes backwards to", s.time_s, last_time_s_);
-      if (!problem(buf)) return false;
+    const auto step = seq_.check(s, reason_);
+    if (step == RowSequencer::Step::Back) {
+      if (!problem(reason_)) return false;
       continue;
     }
-    const double step = started_ ? s.time_s - last_time_s_ : 0.0;
-    if (started_ && step_ref_s_ > 0.0 && step > 1.5 * step_ref_s_) {
-      // A jump ahead: a real gap when the next row follows it, one implausible stamp when the next row
-      // carries on from before the jump (one bad row must not throw away the rest of the run).
+    if (step == RowSequencer::Step::Jump) {
+      // A real gap when the next row follows it, one implausible stamp when it does not.
       Row_ after;
       if (nextCandidate(after)) {
         lookahead_ = after;
         have_lookahead_ = true;
-        if (after.s.time_s > last_time_s_ && after.s.time_s < s.time_s) {
-          std::snprintf(buf, sizeof buf,
-                        "implausible time %.9g s: a jump of %.6g s after %.9g s that the next row (%.9g s) does not "
-                        "follow; row rejected",
-                        s.time_s, step, last_time_s_, after.s.time_s);
-          if (!problem(buf)) return false;
+        if (seq_.loneJump(s.time_s, after.s.time_s, reason_)) {
+          if (!problem(reason_)) return false;
           continue;
         }
       } else if (stopped_on_error_) {
         return false;
       }
-    } else if (step > 0.0) {
-      step_ref_s_ = step_ref_s_ > 0.0 ? 0.95 * step_ref_s_ + 0.05 * step : step;
     }
-    if (started_ && !plausible(s, step, reason_)) {
+    if (seq_.started() && !plausibleSample(s, rates_, s.time_s - seq_.lastTime(), range_, reason_)) {
       if (!problem(reason_)) return false;
       continue;
     }
-    s.dt_s = step;
-    last_time_s_ = s.time_s;
-    started_ = true;
+    seq_.accept(s);
     return true;
   }
   return false;
@@ -202,7 +149,7 @@ void TextSampleReader::finish(Row_& r) {
   ImuSample& s = r.s;
   // Gap flag and increments: RowSequencer::finish, shared with the live text source.
   std::string gap;
-  gaps_.finish(s, rates_, gap);
+  seq_.finish(s, rates_, gap);
   if (!gap.empty()) warn({source_name_, r.line, r.offset, gap});
   std::string warning;
   if (sign_check_ && sign_check_->add(s, warning)) warn({source_name_, r.line, r.offset, warning});
@@ -224,7 +171,12 @@ bool TextSampleReader::next(ImuSample& out) {
       return false;
     }
     row.s.dt_s = pending_.s.dt_s;
-    have_pending_ = true;
+    if (plausibleSample(row.s, rates_, row.s.dt_s, range_, reason_)) {
+      have_pending_ = true;
+    } else {  // increments: the first row's rates are known only now
+      if (!report({source_name_, row.line, row.offset, reason_})) return false;
+      row = pending_;  // the second row is the first; its interval is still the step from the dropped one
+    }
   }
   finish(row);
   out = row.s;

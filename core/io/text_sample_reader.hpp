@@ -10,19 +10,12 @@
 #include <string_view>
 
 #include "core/io/line_reader.hpp"
+#include "core/io/plausible_range.hpp"
 #include "core/io/row_sequencer.hpp"
 #include "core/io/sample_reader.hpp"
 #include "core/io/sign_check.hpp"
 
 namespace sd {
-
-// Values no real IMU reports: rows beyond them are bad rows, not data (a 1e308 deg/s reading would
-// turn a whole solution into NaN). Tactical and consumer units saturate near 2000 deg/s and 16-200 g.
-struct PlausibleRange {
-  double max_rate_rad_s = 1745.3292519943295;  // 1e5 deg/s
-  double max_accel_m_s2 = 1e4;                 // about 1000 g
-  double max_abs_time_s = 1e11;                // 3000 years: epoch times in s (1.7e9) and ns-based fit
-};
 
 // Where a sample's time comes from. Stamps: the time column. Index: t0 + k / rate, k the row's place
 // among the data rows (bad rows included: they were samples too). Counter: (counter - first) / rate,
@@ -59,7 +52,6 @@ class TextSampleReader : public SampleReader {
   bool readRow(Row_& r);
   // The next parsed data row, values checked and its time from the time base; no time-order checks.
   bool nextCandidate(Row_& r);
-  bool plausible(const ImuSample& s, double dt_s, std::string& why) const;
   void finish(Row_& r);
   void reportIndexTime();
 
@@ -67,9 +59,8 @@ class TextSampleReader : public SampleReader {
   std::optional<SignCheck> sign_check_;
   PlausibleRange range_;
   Row_ pending_, lookahead_;
-  bool have_pending_ = false, have_lookahead_ = false, started_ = false;
-  double last_time_s_ = 0.0, step_ref_s_ = 0.0;
-  RowSequencer gaps_;  // gap flags and rate <-> increment (its finish(); the time checks stay here)
+  bool have_pending_ = false, have_lookahead_ = false;
+  RowSequencer seq_;  // the time rules, gap flags and rate <-> increment (shared with the live source)
   std::size_t prev_last_field_len_ = 0;
   // Time base.
   TimeBase base_ = TimeBase::Stamps;

@@ -126,10 +126,14 @@ void TextStreamDecoder::markGap() {
   partial_.clear();
   overlong_ = false;
   line_offset_ = counters_.bytes;
+  if (jump_held_) {  // no row after it: a gap, as at the end of a file
+    jump_held_ = false;
+    take(jumped_.s, jumped_.host_s);
+  }
   if (held_ && parser_.countTimed()) {
     held_row_.dt_s = 1.0 / options_.sample_rate_hz;
     held_ = false;
-    deliver(held_row_);
+    if (plausible(held_row_, held_row_.dt_s)) deliver(held_row_);
   }
   gap_pending_ = have_row_host_;
 }
@@ -138,6 +142,10 @@ void TextStreamDecoder::finish(double host_time_s) {
   if (!overlong_ && !partial_.empty()) onLine(partial_, true, host_time_s);
   partial_.clear();
   overlong_ = false;
+  if (jump_held_) {
+    jump_held_ = false;
+    take(jumped_.s, jumped_.host_s);
+  }
   if (held_) {
     held_ = false;
     problems_.add({options_.source_name, line_number_, line_offset_,
@@ -164,15 +172,14 @@ void TextStreamDecoder::onLine(std::string_view line, bool unterminated, double 
     bad(why, false);
     return;
   }
-  (void)unterminated;
   if (options_.protocol == Protocol::VectorNav) {
-    onSentence(t, host_time_s);
+    onSentence(t, host_time_s);  // a cut sentence fails its checksum
   } else {
-    onTextLine(t, host_time_s);
+    onTextLine(t, unterminated, host_time_s);
   }
 }
 
-void TextStreamDecoder::onTextLine(std::string_view t, double host_time_s) {
+void TextStreamDecoder::onTextLine(std::string_view t, bool unterminated, double host_time_s) {
   const bool comment = t.front() == '#';
   std::string_view first[1];
   text::splitFields(comment ? t.substr(1) : t, first, 1);
@@ -224,6 +231,15 @@ void TextStreamDecoder::onTextLine(std::string_view t, double host_time_s) {
     bad(reason, true);
     return;
   }
+  const std::size_t last_len = text::lastFieldLength(t);
+  if (unterminated && prev_last_field_len_ > 0 && last_len < prev_last_field_len_) {
+    ++counters_.cut_lines;
+    bad("truncated last line: its last number has " + std::to_string(last_len) + " characters where the row before had " +
+            std::to_string(prev_last_field_len_),
+        true);
+    return;
+  }
+  prev_last_field_len_ = last_len;
   // No time column: the row's place in the stream at the rate (a counter column is not used live).
   if (parser_.countTimed()) s.time_s = static_cast<double>(row_index_) / options_.sample_rate_hz;
   ++row_index_;
@@ -281,13 +297,39 @@ void TextStreamDecoder::onRow(ImuSample& s, double host_time_s) {
     }
   }
   s.time_s += time_offset_s_;
+  if (!plausible(s, sequencer_.started() ? s.time_s - sequencer_.lastTime() : 0.0)) {
+    if (after_gap) gap_pending_ = true;
+    return;
+  }
+  if (jump_held_) {  // the row before jumped ahead: this one tells a bad stamp from a gap
+    jump_held_ = false;
+    std::string why;
+    if (sequencer_.loneJump(jumped_.s.time_s, s.time_s, why)) {
+      ++counters_.time_anomalies;
+      ++counters_.bad_lines;
+      problems_.add({options_.source_name, jumped_.line, jumped_.offset, why});
+    } else {
+      take(jumped_.s, jumped_.host_s);
+    }
+  }
   std::string reason;
-  if (!sequencer_.accept(s, reason)) {
+  const auto step = sequencer_.check(s, reason);
+  if (step == RowSequencer::Step::Back) {
     ++counters_.time_anomalies;
     if (after_gap) gap_pending_ = true;
     bad(reason, false);
     return;
   }
+  if (step == RowSequencer::Step::Jump && !after_gap) {  // after a link loss a jump is expected
+    jumped_ = {s, host_time_s, line_number_, line_offset_};
+    jump_held_ = true;
+    return;
+  }
+  take(s, host_time_s);
+}
+
+void TextStreamDecoder::take(ImuSample& s, double host_time_s) {
+  sequencer_.accept(s);
   last_row_host_s_ = host_time_s;
   have_row_host_ = true;
   if (s.dt_s == 0.0) {  // the very first row: its interval is the second's
@@ -298,15 +340,24 @@ void TextStreamDecoder::onRow(ImuSample& s, double host_time_s) {
   if (held_) {
     held_ = false;
     held_row_.dt_s = s.dt_s;
-    deliver(held_row_);
+    if (plausible(held_row_, held_row_.dt_s)) deliver(held_row_);  // increments: checked once dt is known
   }
   deliver(s);
 }
 
+bool TextStreamDecoder::rates() const { return options_.protocol == Protocol::VectorNav || parser_.map().rates; }
+
+bool TextStreamDecoder::plausible(const ImuSample& s, double dt_s) {
+  std::string why;
+  if (plausibleSample(s, rates(), dt_s, options_.range, why)) return true;
+  ++counters_.implausible_lines;
+  bad(why, false);  // its row index is taken already
+  return false;
+}
+
 void TextStreamDecoder::deliver(ImuSample& s) {
   std::string gap;
-  const bool rates = options_.protocol == Protocol::VectorNav || parser_.map().rates;
-  sequencer_.finish(s, rates, gap);
+  sequencer_.finish(s, rates(), gap);
   // As every command applies --axes to what it reads (app/cli/input_options.hpp).
   if (C_body_sensor_) applyAxes(s, *C_body_sensor_);
   if (!gap.empty()) warnings_.add({options_.source_name, line_number_, line_offset_, gap});

@@ -10,8 +10,11 @@
 //   - anything else: a bad line, counted and reported with the reason, never data.
 // Non-text bytes (control characters, invalid UTF-8: the noise of a wrong baud rate), lines longer than
 // max_line_bytes and a partial line cut by a link loss are bad lines too.
-// Accepted rows then go through RowSequencer (time order, intervals, gaps, rate -> increment) exactly
-// as in TextSampleReader, with the first row held back until the second gives its interval. So the
+// Rows with readings beyond Options::range (PlausibleRange, as in the file readers) are bad lines; at
+// finish() an unterminated last row whose last number is shorter than the row before's is a cut line.
+// Accepted rows then go through RowSequencer (time order, one bad stamp or a gap, intervals, rate ->
+// increment) exactly as in TextSampleReader: the first row is held back until the second gives its
+// interval, and a row that jumps ahead until the next tells whether it was one bad stamp. So the
 // bytes of a recording read by the csv file reader and by this decoder give the same samples.
 //
 // Rows without a time column (and every VectorNav sentence) are timed as row_index / sample_rate_hz,
@@ -31,6 +34,7 @@
 
 #include "core/io/csv_columns.hpp"
 #include "core/io/input_problem.hpp"
+#include "core/io/plausible_range.hpp"
 #include "core/io/row_sequencer.hpp"
 #include "core/io/text_line_parser.hpp"
 #include "core/nav/imu_sample.hpp"
@@ -54,6 +58,7 @@ class TextStreamDecoder {
     bool datagram_ends_line = false;  // UDP: the end of a datagram ends a line
     std::string source_name = "stream";
     std::string axes;  // --axes SPEC (sensor -> body, core/nav/axes_map.hpp); empty: the sensor's axes are body
+    PlausibleRange range;  // readings beyond it are bad lines, as in the file readers
   };
   struct Counters {
     std::uint64_t bytes = 0;
@@ -66,6 +71,7 @@ class TextStreamDecoder {
     std::uint64_t unmapped_lines = 0;   // data before any mapping
     std::uint64_t checksum_failures = 0;
     std::uint64_t time_anomalies = 0;   // duplicate or backward time
+    std::uint64_t implausible_lines = 0;  // readings or time beyond Options::range
     std::uint64_t header_lines = 0;
     std::uint64_t other_sentences = 0;  // valid VectorNav sentences without IMU data
     std::uint64_t resyncs = 0;          // a sentence found after garbage on its line
@@ -103,10 +109,13 @@ class TextStreamDecoder {
 
  private:
   void onLine(std::string_view line, bool unterminated, double host_time_s);
-  void onTextLine(std::string_view t, double host_time_s);
+  void onTextLine(std::string_view t, bool unterminated, double host_time_s);
   void onSentence(std::string_view t, double host_time_s);
   void onRow(ImuSample& s, double host_time_s);
+  void take(ImuSample& s, double host_time_s);  // accepts a row whose time passed the rules
   void deliver(ImuSample& s);
+  bool rates() const;
+  bool plausible(const ImuSample& s, double dt_s);  // counts and reports the line when not
   void bad(std::string reason, bool row_like);
 
   Options options_;
@@ -122,7 +131,15 @@ class TextStreamDecoder {
   bool overlong_ = false;
   bool held_ = false;
   ImuSample held_row_;
+  struct Jumped {
+    ImuSample s;
+    double host_s = 0.0;
+    std::uint64_t line = 0, offset = 0;
+  };
+  bool jump_held_ = false;  // a row that jumped ahead, until the next row tells a bad stamp from a gap
+  Jumped jumped_;
   std::uint64_t row_index_ = 0;  // count timing
+  std::size_t prev_last_field_len_ = 0;  // the truncated-last-line rule at finish()
   bool gap_pending_ = false;
   double last_row_host_s_ = 0.0;
   bool have_row_host_ = false;

@@ -98,7 +98,8 @@ std::string TextSource::sectionJson() const {
          ", \"lines\": " + n(c.lines) + ", \"bad_lines\": " + n(c.bad_lines) + ", \"non_text_lines\": " +
          n(c.non_text_lines) + ", \"overlong_lines\": " + n(c.overlong_lines) + ", \"cut_lines\": " +
          n(c.cut_lines) + ", \"unmapped_lines\": " + n(c.unmapped_lines) + ", \"checksum_failures\": " +
-         n(c.checksum_failures) + ", \"time_anomalies\": " + n(c.time_anomalies) + ", \"header_lines\": " +
+         n(c.checksum_failures) + ", \"time_anomalies\": " + n(c.time_anomalies) + ", \"implausible_lines\": " +
+         n(c.implausible_lines) + ", \"header_lines\": " +
          n(c.header_lines) + ", \"lost_samples\": " + n(c.lost_samples) + "}";
 }
 

@@ -339,8 +339,8 @@ const std::vector<PipelineOutput>& Pipeline::finish() {
 }
 
 bool Pipeline::smooth(std::vector<PipelineOutput>& outputs) const {
-  // Not across a gap: the covariance was reset there, which the backward pass cannot follow.
-  if (!smoother_ || smoother_->outputs() != outputs.size() || gap_count_ > 0) return false;
+  // Across a gap each stretch is smoothed on its own (RtsSmoother::restart).
+  if (!smoother_ || smoother_->outputs() != outputs.size()) return false;
   const std::vector<SmoothedEpoch> sm = smoother_->smooth();
   // Radii for the position correction: metre-scale carts, the start's radii are exact enough.
   EpochEarth earth;

@@ -67,7 +67,10 @@ void Pipeline::crossGap(const GapCheck& gap) {
   }
   nav.time_s = gap.sample.time_s - gap.sample.dt_s;
   strapdown_.setState(nav);  // also forgets the coning/sculling history, which the gap broke
-  if (aided) filter_.restart(P, nav, earth);
+  if (aided) {
+    filter_.restart(P, nav, earth);
+    if (smoother_) smoother_->restart(filter_.lastRecord());
+  }
   // The detectors' windows hold samples from before the gap.
   residual_ = ResidualDetector(options_.residual);
   if (detector_) detector_->reset();
@@ -99,6 +102,7 @@ void Pipeline::releaseHeld() {
                                              gap_guard_.typicalInterval_s(), cal.size(),
                                              positionFromOrigin(nav, filter_.origin(), earth)),
                       nav, earth);
+      if (smoother_) smoother_->restart(filter_.lastRecord());
     }
   }
   for (std::size_t i = 0; i < held.size(); ++i) pushOne(held[i], i == 0 ? held_gap_s_ : 0.0, still);

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "core/io/reader_factory.hpp"
@@ -194,6 +196,65 @@ TEST(TextStreamDecoder, DataBeforeAnyMappingIsCountedUntilTheHeaderComes) {
   EXPECT_EQ(d.counters().unmapped_lines, 1u);
   EXPECT_EQ(d.counters().bad_lines, 2u);  // the early row and "hello world"
   EXPECT_EQ(d.mapping(), "time_s,gx,gy,gz,ax,ay,az");
+}
+
+TEST(TextStreamDecoder, AbsurdReadingsAndACutLastNumberAreBadLinesAsInTheFileReader) {
+  // 1e308 g overflows to inf in the unit conversion, 1e308 deg/s would make the solution NaN: one
+  // PlausibleRange for files and streams (plausible_range.hpp). The last row is cut inside its number.
+  std::string bytes = "time_s,gx [deg/s],gy [deg/s],gz [deg/s],ax [g],ay [g],az [g]\n";
+  char buf[200];
+  for (int i = 0; i < 100; ++i) {
+    const char* az = i == 30 ? "1e308" : "-1.000123";
+    const char* gx = i == 60 ? "1e308" : i == 61 ? "2e5" : "0.5";
+    std::snprintf(buf, sizeof buf, "%.2f,%s,0,0,0,0,%s\n", 0.01 * (i + 1), gx, az);
+    bytes += buf;
+  }
+  bytes += "1.01,0.5,0,0,0,0,-1.00";  // no line end: cut by the writer
+  const auto file = readFile(test::writeFile("absurd.csv", bytes));
+  ASSERT_EQ(file.size(), 97u);
+  TextStreamDecoder d(TextStreamDecoder::Options{});
+  auto live = decode(d, bytes, 5);
+  d.finish(1.0);
+  ImuSample x;
+  while (d.next(x)) live.push_back(x);
+  expectSame(file, live);
+  EXPECT_EQ(d.counters().implausible_lines, 3u);
+  EXPECT_EQ(d.counters().cut_lines, 1u);
+  EXPECT_EQ(d.counters().bad_lines, 4u);
+  for (const auto& s : live) ASSERT_TRUE(s.dtheta_rad.allFinite() && s.dvel_m_s.allFinite());
+  // Increments: the first row is checked once its interval is known.
+  const std::string increments = "time_s,dtheta_x_rad,dtheta_y_rad,dtheta_z_rad,dvel_x_m_s,dvel_y_m_s,dvel_z_m_s\n"
+                                 "0.01,1e300,0,0,0,0,-0.098\n0.02,0,0,0,0,0,-0.098\n0.03,0,0,0,0,0,-0.098\n";
+  TextStreamDecoder inc(TextStreamDecoder::Options{});
+  const auto v = decode(inc, increments, 2);
+  expectSame(readFile(test::writeFile("absurd_increments.csv", increments)), v);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(inc.counters().implausible_lines, 1u);
+  EXPECT_NEAR(v[0].time_s, 0.02, 1e-12);
+}
+
+TEST(TextStreamDecoder, OneBadTimeStampIsRejectedAloneAndARealGapKeptAsInTheFileReader) {
+  // A bit error in one stamp must not cost the session (every row after it "going backwards").
+  for (const char* name : {"read_one_bad_time.csv", "read_real_gap.csv"}) {
+    const std::string path = test::testData(std::string("hostile/") + name);
+    const auto file = readFile(path);
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    TextStreamDecoder d(TextStreamDecoder::Options{});
+    auto live = decode(d, bytes, 4);
+    d.finish(1.0);
+    ImuSample x;
+    while (d.next(x)) live.push_back(x);
+    expectSame(file, live);
+    const bool lone = std::string(name) == "read_one_bad_time.csv";
+    EXPECT_EQ(live.size(), lone ? 99u : 100u) << name;
+    EXPECT_EQ(d.counters().time_anomalies, lone ? 1u : 0u) << name;
+    if (lone) {
+      ASSERT_EQ(d.problems().count(), 1u);
+      EXPECT_EQ(d.problems().kept()[0].line, 52u);
+      EXPECT_NE(d.problems().kept()[0].reason.find("implausible time 1000 s"), std::string::npos);
+    }
+  }
 }
 
 TEST(VectorNav, ChecksumsMatchTheManualsExampleAndTheCrcCheckValue) {

@@ -196,6 +196,34 @@ TEST_F(JournaledRun, ProcessStartsWhereTheOperatorSaid) {
   EXPECT_NEAR(summaryOf(other.out).lat, 40.0, 0.01) << other.out;
 }
 
+TEST_F(JournaledRun, AJournaledMountIsTheMountTheRunIsProcessedWith) {
+  // The window journals its "IMU on the vehicle" fields; process RUN then equals process RUN
+  // --mount-rpy with the same angles (the attitude written is the vehicle's: yaw 30 - 5 deg at the start).
+  const std::string copy = test::scratchPath("journal_run_mount");
+  std::filesystem::copy(dir_, copy, std::filesystem::copy_options::recursive);
+  {
+    RunJournal j(copy);
+    JournalEntry m("mount");
+    m.number("roll_deg", 0.0).number("pitch_deg", 2.0).number("yaw_deg", 5.0).flag("estimate", false);
+    j.append(m, 3.0);
+  }
+  const auto journaled = test::runCli({"process", copy, "--output", test::scratchPath("mount_j.csv")});
+  const auto given = test::runCli({"process", dir_, "--mount-rpy", "0,2,5", "--output", test::scratchPath("mount_g.csv")});
+  const auto none = test::runCli({"process", dir_, "--output", test::scratchPath("mount_n.csv")});
+  ASSERT_EQ(journaled.code, 0) << journaled.err;
+  ASSERT_EQ(given.code, 0) << given.err;
+  EXPECT_EQ(test::readFile(test::scratchPath("mount_j.csv")), test::readFile(test::scratchPath("mount_g.csv")));
+  EXPECT_NE(test::readFile(test::scratchPath("mount_j.csv")), test::readFile(test::scratchPath("mount_n.csv")));
+  SessionJournal j;
+  std::string error;
+  ASSERT_TRUE(readRunJournal(copy, j, error)) << error;
+  PipelineOptions o;
+  applyJournal(j, o);
+  EXPECT_NEAR(o.mount.pitch_rad, units::degToRad(2.0), 1e-15);
+  EXPECT_NEAR(o.mount.yaw_rad, units::degToRad(5.0), 1e-15);
+  EXPECT_FALSE(o.aiding_options.estimate_mount);
+}
+
 TEST_F(JournaledRun, AppliedGyroBiasTurnsTheHeadingByBiasTimesDuration) {
   // A copy of the run with a journaled z gyro bias of 0.01 deg/s: subtracting it for the 29 s turns
   // the unaided heading against the same run without it by -b T cos(roll) / cos(pitch) (the Euler

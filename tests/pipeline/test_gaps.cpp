@@ -36,12 +36,14 @@ struct StillRun {
   std::vector<PipelineOutput> outputs;
   NavState truth;
   std::size_t gaps = 0;
+  std::vector<PipelineOutput> pushed, smoothed;  // with `smooth`: the forward outputs and their smoothing
+  bool smooth_ok = false;
 };
 
 // A still imu300cc for `duration_s`; the samples in (gap_from_s, gap_from_s + gap_s] are dropped and
 // the next one covers the whole hole (as the DMU decoder reports it after a replug), flagged or not.
 StillRun stillWithGap(double duration_s, double gap_from_s, double gap_s, bool flagged, AidingMode aiding,
-                      std::uint64_t seed = 5) {
+                      std::uint64_t seed = 5, bool smooth = false) {
   std::string error;
   sim::ScenarioOptions so;
   so.duration_s = duration_s;
@@ -51,6 +53,7 @@ StillRun stillWithGap(double duration_s, double gap_from_s, double gap_s, bool f
   PipelineOptions po;
   po.initial = simulator.initialTruth().nav;
   po.aiding = aiding;
+  po.record_for_smoothing = smooth;
   Pipeline pipeline(po);
   StillRun run;
   run.truth = po.initial;
@@ -70,6 +73,11 @@ StillRun stillWithGap(double duration_s, double gap_from_s, double gap_s, bool f
   }
   for (const auto& o : pipeline.finish()) run.outputs.push_back(o);
   run.gaps = pipeline.gaps();
+  if (smooth) {
+    run.pushed = run.outputs;  // the start output first, as the smoother counts it
+    run.smoothed = run.pushed;
+    run.smooth_ok = pipeline.smooth(run.smoothed);
+  }
   return run;
 }
 
@@ -231,6 +239,40 @@ TEST(PipelineGaps, StillUnitThroughAn18sGapEndsWhereItStood) {
   for (std::size_t k = 1; k < run.outputs.size(); ++k) {
     EXPECT_LE(run.outputs[k].nav.time_s - run.outputs[k - 1].nav.time_s, 18.0 + 2 * kT);
   }
+}
+
+TEST(PipelineGaps, SmoothingWorksOnEachStretchBetweenGaps) {
+  // The backward pass cannot run through the covariance reset at a gap; each stretch is smoothed on
+  // its own. Smoothing adds information, so no smoothed 1-sigma exceeds the forward one (to rounding);
+  // the last output of each stretch is the forward one (its smoothed error is zero); and the still
+  // unit still ends where it stood.
+  const StillRun run = stillWithGap(50.0, 20.0, 18.0, true, AidingMode::Zupt, 5, true);
+  ASSERT_EQ(run.gaps, 1u);
+  ASSERT_TRUE(run.smooth_ok);
+  ASSERT_EQ(run.smoothed.size(), run.pushed.size());
+  std::size_t after_gap = 0;
+  for (std::size_t k = 0; k < run.pushed.size(); ++k) {
+    if (run.pushed[k].gap_before_s > 0.0) after_gap = k;
+    // At the outputs that close a covariance epoch (where the forward 1-sigma changes); between them the
+    // smoothed variance is interpolated over the 20 ms epoch.
+    const bool epoch = k > 0 && run.pushed[k].sigma_pos_ned_m != run.pushed[k - 1].sigma_pos_ned_m;
+    for (int i = 0; epoch && i < 3; ++i)
+      ASSERT_LE(run.smoothed[k].sigma_pos_ned_m[i], run.pushed[k].sigma_pos_ned_m[i] * (1.0 + 1e-9)) << k;
+  }
+  ASSERT_GT(after_gap, 0u);
+  // The stretch before the gap was smoothed (its ZUPTs moved the solution back in time) up to its
+  // last output, which is the forward one: nothing from after the gap reached back across it.
+  double moved_m_s = 0.0;
+  for (std::size_t k = 1; k + 1 < after_gap; ++k)
+    moved_m_s = std::max(moved_m_s, (run.smoothed[k].nav.vel_n_m_s - run.pushed[k].nav.vel_n_m_s).norm());
+  std::printf("smoothed before the gap: largest velocity change %.3g m/s\n", moved_m_s);
+  EXPECT_GT(moved_m_s, 1e-5);
+  EXPECT_EQ(run.smoothed[after_gap - 1].nav.vel_n_m_s, run.pushed[after_gap - 1].nav.vel_n_m_s);
+  EXPECT_EQ(run.smoothed[after_gap - 1].nav.lat_rad, run.pushed[after_gap - 1].nav.lat_rad);
+  const PipelineOutput& last = run.smoothed.back();
+  EXPECT_LT(horizontalOffset(last.nav, run.truth), 0.05);
+  EXPECT_LT(last.nav.vel_n_m_s.norm(), 0.005);
+  for (const auto& o : run.smoothed) ASSERT_TRUE(std::isfinite(o.nav.lat_rad) && o.nav.vel_n_m_s.allFinite());
 }
 
 TEST(PipelineGaps, AFileWithATimeJumpGivesTheSameAsAFlaggedGap) {

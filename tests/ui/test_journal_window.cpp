@@ -287,6 +287,9 @@ class JournalWindowTest : public QObject {
       JournalEntry cal("calibration_applied");
       cal.vector3("gyro_bias_rad_s", {1e-5, 2e-5, -3e-5}).vector3("accel_bias_m_s2", {0.001, 0.0, 0.0});
       QVERIFY(j.append(cal, 1.0));
+      JournalEntry mount("mount");
+      mount.number("roll_deg", 1.0).number("pitch_deg", 2.0).number("yaw_deg", 5.0).flag("estimate", false);
+      QVERIFY(j.append(mount, 1.0));
       JournalEntry note("annotation_add");
       note.integer("id", 1).number("start_s", 9.0).number("end_s", 9.0).text("label", "from the journal").text("category", "note");
       QVERIFY(j.append(note, 9.0));
@@ -299,6 +302,10 @@ class JournalWindowTest : public QObject {
     QCOMPARE(w.panel()->gyroBias_rad_s().z(), -3e-5);
     QCOMPARE(w.annotations()->rowCount(), 1);
     QVERIFY(std::abs(units::radToDeg(eulerFromDcm(w.lastRunOptions()->initial.C_n_b).yaw_rad) - 30.0) < 1e-9);
+    // The IMU's mount on the vehicle comes back too, into the fields and into the run.
+    QCOMPARE(w.panel()->field(QStringLiteral("mount_yaw"))->text().toDouble(), 5.0);
+    QVERIFY(std::abs(units::radToDeg(w.lastRunOptions()->mount.pitch_rad) - 2.0) < 1e-12);
+    QVERIFY(std::abs(units::radToDeg(w.lastRunOptions()->mount.yaw_rad) - 5.0) < 1e-12);
     // Journaling goes on into the reopened run; nothing is left unsaved.
     w.addMarker();
     QVERIFY(w.unsavedWork().isEmpty());
@@ -306,7 +313,7 @@ class JournalWindowTest : public QObject {
     std::string error;
     QVERIFY(readRunJournal(run.toStdString(), j, error));
     QCOMPARE(j.annotations.size(), std::size_t{2});
-    QCOMPARE(j.entries, std::uint64_t{4});  // reopening wrote nothing until the marker
+    QCOMPARE(j.entries, std::uint64_t{5});  // reopening wrote nothing until the marker
 
     // The report and the JSON of this run carry the device, the counters and the calibration.
     RunExportRequest r = w.exportRequest(false, dir_.path() + QStringLiteral("/run-open.csv"), true);

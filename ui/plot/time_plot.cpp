@@ -190,6 +190,11 @@ void TimePlot::addSeries(const SeriesSpec& spec) {
   applyPens();
 }
 
+void TimePlot::setValueModulus(double m) {
+  modulus_ = m;
+  axes_->setLabelModulus(m);
+}
+
 void TimePlot::setDark(bool dark) {
   dark_ = dark;
   chart()->setTheme(dark ? QChart::ChartThemeDark : QChart::ChartThemeLight);
@@ -294,16 +299,34 @@ void TimePlot::refresh() {
   // Data to chart pixels, as Qt Charts maps its own series (XYDomain: linear in x and in y or log10 y).
   const double sx = area.width() / (t1 - t0), sy = area.height() / (y_hi - y_lo);
   traces_->setArea(area);
+  last_pieces_ = 0;
   for (std::size_t i = 0; i < series_.size(); ++i) {
     QPolygonF& line = traces_->line(i);
+    std::vector<qsizetype>& cuts = traces_->cuts(i);
     const QList<QPointF>& pts = series_[i].points;
-    line.resize(pts.size());
-    for (qsizetype k = 0; k < pts.size(); ++k) {
+    line.clear();
+    cuts.clear();
+    // One polyline per stretch between link gaps: no line is drawn across a gap (nothing was measured).
+    std::size_t g = 0;
+    QPolygonF part;
+    for (qsizetype k = 0; k <= pts.size(); ++k) {
+      bool cut = k == pts.size();
+      if (!cut && k > 0 && gaps_) {
+        while (g < gaps_->size() && (*gaps_)[g].second <= pts[k - 1].x()) ++g;
+        cut = g < gaps_->size() && pts[k - 1].x() <= (*gaps_)[g].first && pts[k].x() >= (*gaps_)[g].second;
+      }
+      if (cut && !part.isEmpty()) {
+        // Dashed (1-sigma) lines keep their polyline: the dash pattern follows the path.
+        if (!series_[i].spec.dashed) compactColumns(part);
+        if (!line.isEmpty()) cuts.push_back(line.size());
+        line += part;
+        ++last_pieces_;
+        part.clear();
+      }
+      if (k == pts.size()) break;
       const double v = log_y_ ? std::log10(std::max(pts[k].y(), 1e-9)) : pts[k].y();
-      line[k] = QPointF(area.left() + (pts[k].x() - t0) * sx, area.bottom() - (v - y_lo) * sy);
+      part.append(QPointF(area.left() + (pts[k].x() - t0) * sx, area.bottom() - (v - y_lo) * sy));
     }
-    // Dashed (1-sigma) lines keep their polyline: the dash pattern follows the path.
-    if (!series_[i].spec.dashed) compactColumns(line);
   }
   traces_->update();
   placeOverlays();
@@ -388,7 +411,7 @@ void TimePlot::updateReadout() {
         have_t = true;
       }
       const float v = h.channel(b.spec.channel)[h.nearest(t)];
-      if (std::isfinite(v)) value = QString::number(static_cast<double>(v), 'f', 2);
+      if (std::isfinite(v)) value = QString::number(wrapped(static_cast<double>(v), modulus_), 'f', 2);
     }
     parts.push_back({b.spec.color, b.spec.name + QLatin1Char(' ') + value + QStringLiteral("    ")});
     plain += b.spec.name + QLatin1Char(' ') + value + QLatin1Char(' ');

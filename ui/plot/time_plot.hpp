@@ -58,8 +58,11 @@ class TimePlot : public QChartView {
 
   void addSeries(const SeriesSpec& spec);
   void setStationary(const Intervals* intervals) { stationary_ = intervals; }
-  // Link gaps, shaded grey (the trace across one is a straight line over the band: nothing was measured).
+  // Link gaps: shaded grey, and every trace is cut there (nothing was measured).
   void setGaps(const Intervals* intervals) { gaps_ = intervals; }
+  // Values shown modulo `m` (tick labels and readout; 0 = as they are): a heading traced continuously
+  // through north reads as a compass does, 0..360 deg, without a 360 deg jump in the trace.
+  void setValueModulus(double m);
   void setAnnotations(const AnnotationModel* model) { annotations_ = model; }
   // Extra text after the readout values at a time (e.g. 1-sigma figures).
   void setExtraReadout(std::function<QString(double)> f) { extra_readout_ = std::move(f); }
@@ -74,6 +77,8 @@ class TimePlot : public QChartView {
   bool cursorVisible() const { return cursor_visible_; }
   // Points drawn in the last refresh that reduced (all series).
   int lastPointCount() const { return last_points_; }
+  // Polylines drawn in the last reducing refresh (all series): one per stretch between link gaps.
+  int lastPieceCount() const { return last_pieces_; }
   const QString& readoutText() const { return readout_text_; }
   // The axes as drawn (ticks, labels) and the value range shown, as of the last reducing refresh.
   const AxisLayer& axes() const { return *axes_; }
@@ -114,6 +119,7 @@ class TimePlot : public QChartView {
   bool log_y_;
   bool dark_ = false;
   double min_y_span_ = 1e-6;
+  double modulus_ = 0.0;
   std::vector<Bound> series_;
   TraceLayer* traces_;
   Key drawn_;
@@ -140,7 +146,7 @@ class TimePlot : public QChartView {
   enum class Drag { None, Pan, Band } drag_ = Drag::None;
   double cursor_t_ = 0.0;
   bool cursor_visible_ = false;
-  int last_points_ = 0;
+  int last_points_ = 0, last_pieces_ = 0;
 };
 
 }  // namespace sd::ui

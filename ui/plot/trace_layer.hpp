@@ -68,6 +68,8 @@ class TraceLayer : public QGraphicsItem {
   void resize(std::size_t n) { lines_.resize(n); }
   std::size_t count() const { return lines_.size(); }
   QPolygonF& line(std::size_t i) { return lines_[i].points; }
+  // Where line i is cut: indices at which a new polyline starts (a link gap, nothing measured there).
+  std::vector<qsizetype>& cuts(std::size_t i) { return lines_[i].cuts; }
   void setPen(std::size_t i, const QPen& pen) { lines_[i].pen = pen; }
   QRectF boundingRect() const override { return area_; }
   void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
@@ -77,8 +79,13 @@ class TraceLayer : public QGraphicsItem {
     for (const Line& l : lines_) {
       if (l.points.isEmpty()) continue;
       p->setPen(l.pen);
-      if (l.points.size() == 1) p->drawPoint(l.points.front());
-      else p->drawPolyline(l.points);
+      qsizetype begin = 0;
+      for (std::size_t c = 0; c <= l.cuts.size(); ++c) {
+        const qsizetype end = c < l.cuts.size() ? l.cuts[c] : l.points.size();
+        if (end - begin == 1) p->drawPoint(l.points[begin]);
+        else if (end - begin > 1) p->drawPolyline(l.points.constData() + begin, static_cast<int>(end - begin));
+        begin = end;
+      }
     }
     p->restore();
   }
@@ -86,6 +93,7 @@ class TraceLayer : public QGraphicsItem {
  private:
   struct Line {
     QPolygonF points;
+    std::vector<qsizetype> cuts;  // ascending
     QPen pen;
   };
   QRectF area_;
