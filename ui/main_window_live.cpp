@@ -15,6 +15,7 @@
 
 #include "core/calib/stationary_detector.hpp"
 #include "core/live/live_controller.hpp"
+#include "ui/window_terms.hpp"
 #include "core/live/text_source.hpp"
 #include "core/nav/rotation.hpp"
 #include "core/nav/units.hpp"
@@ -92,7 +93,7 @@ void MainWindow::connectSerial() {
     r.text = source_panel_->text();
     const TextStreamDecoder check(live::textDecoderOptions(r.text));
     if (!check.ok()) {
-      statusBar()->showMessage(QString::fromStdString(check.error()), 8000);
+      statusBar()->showMessage(inWindowTerms(QString::fromStdString(check.error())), 8000);
       return;
     }
   }

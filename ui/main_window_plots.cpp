@@ -35,8 +35,7 @@ void MainWindow::buildPlots() {
   rp->addSeries({QStringLiteral("roll"), nav, S::kRoll, kRed});
   rp->addSeries({QStringLiteral("pitch"), nav, S::kPitch, kGreen});
   rp->setMinimumYSpan(0.5);
-  // The yaw convention of the CSV and the PDF (heading from north, clockwise, 0..360 deg) in the
-  // labels and readout; the trace itself stays continuous through north (session_model.cpp).
+  // The CSV's and the PDF's yaw convention: heading from north, clockwise, 0..360 deg, cut where it wraps.
   auto* yaw = plot(QStringLiteral("yaw from north, cw [deg, 0..360]"), QStringLiteral("deg"));
   yaw->setValueModulus(360.0);
   yaw->addSeries({QStringLiteral("yaw"), nav, S::kYaw, kBlue});

@@ -184,41 +184,39 @@ class PlotReduceTest : public QObject {
   }
 
   // Issue 16: a trace is never drawn across a link gap, and the yaw plot speaks the CSV's and the PDF's
-  // convention (0..360 deg) in its labels and readout while its trace runs on through north.
-  void gapsCutTracesAndHeadingReadsLikeACompass() {
+  // convention (0..360 deg): stored wrapped, its trace is cut where it wraps instead of crossing the plot.
+  void gapsAndWrapsCutTheTrace() {
     sd::ui::History h(1);
     for (int i = 0; i <= 2000; ++i) {
       const double t = i * 0.01;
       if (t > 8.0 && t < 10.0) continue;  // 2 s without a sample: the link was lost
-      const float yaw = static_cast<float>(300.0 + 6.0 * t);  // 300 -> 420 deg, through north at 10 s
+      const float yaw = static_cast<float>(std::fmod(330.0 + 6.0 * t, 360.0));  // through north at t = 5 s
       h.append(t, {&yaw, 1});
     }
-    const sd::ui::Intervals gaps{{8.0, 10.0}};
+    const sd::ui::Intervals gaps{{8.0, 10.0}}, none;
     sd::ui::TimeAxis axis;
     axis.setExtent(0.0, 20.0);
     sd::ui::TimePlot plot(&axis, QStringLiteral("yaw [deg]"), QStringLiteral("deg"));
     plot.addSeries({QStringLiteral("yaw"), &h, 0, Qt::blue});
-    plot.setGaps(&gaps);
-    plot.setValueModulus(360.0);
     plot.resize(800, 300);
     plot.show();
     QVERIFY(QTest::qWaitForWindowExposed(&plot));
     plot.refresh();
-    QCOMPARE(plot.lastPieceCount(), 2);
-    const auto& values = plot.axes().valueTicks();
-    QVERIFY(values.back() > 360.0);  // the ticks past north...
-    for (std::size_t k = 0; k < values.size(); ++k) {
-      const double label = std::fmod(values[k], 360.0);  // ...are labelled as a compass reads
-      QCOMPARE(plot.axes().yTicks()[k].label.text(), QString::asprintf("%.4g", label));
-    }
-    plot.setCursorTime(15.0, true);  // 390 deg unwrapped: 30 deg
-    QVERIFY2(plot.readoutText().contains(QStringLiteral("yaw 30.00")), qPrintable(plot.readoutText()));
-    // Without gaps the trace is one line.
-    const sd::ui::Intervals none;
+    QCOMPARE(plot.lastPieceCount(), 1);  // a plain series: one line, across the gap and the wrap
+    plot.setGaps(&gaps);
+    axis.setRange(0.0, 19.0);
+    plot.refresh();
+    QCOMPARE(plot.lastPieceCount(), 2);  // cut at the gap
+    plot.setValueModulus(360.0);
+    axis.setRange(0.0, 20.0);
+    plot.refresh();
+    QCOMPARE(plot.lastPieceCount(), 3);  // and where 359.x deg becomes 0.x deg, t = 5 s
     plot.setGaps(&none);
     axis.setRange(0.0, 19.0);
     plot.refresh();
-    QCOMPARE(plot.lastPieceCount(), 1);
+    QCOMPARE(plot.lastPieceCount(), 2);
+    plot.setCursorTime(10.0, true);  // 390 deg: 30 deg
+    QVERIFY2(plot.readoutText().contains(QStringLiteral("yaw 30.00")), qPrintable(plot.readoutText()));
   }
 
   // A TimePlot's axes (drawn by AxisLayer, not Qt Charts): the value range holds the data with the

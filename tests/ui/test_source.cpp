@@ -3,6 +3,9 @@
 // and the run folder; replay a recording with pause and seek.
 #include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
+#include <QSpinBox>
+#include <QUdpSocket>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -86,6 +89,51 @@ class SourceTest : public QObject {
       QCOMPARE(info.samples_in_metadata, static_cast<std::uint64_t>(w.session()->raw().size()));
     }
     dev.unplug();
+  }
+
+  // Issue 17: the text protocol through the panel's own fields: UDP, the operator's columns, the
+  // sample rate and the axes (a z-up sensor: body z = -sensor z), exactly as a file would be read.
+  void textOverUdpUsesTheOperatorsMappingAndAxes() {
+    QUdpSocket probe;  // a free local port
+    QVERIFY(probe.bind(QHostAddress::LocalHost, 0));
+    const quint16 port = probe.localPort();
+    probe.close();
+    MainWindow w(false);
+    w.setRunsFolder(dir_.path() + QStringLiteral("/runs-udp"));
+    w.show();
+    SourcePanel* sp = w.sourcePanel();
+    sp->protocolBox()->setCurrentIndex(sp->protocolBox()->findData(QStringLiteral("text")));
+    sp->linkBox()->setCurrentIndex(1);
+    QVERIFY(sp->axesEdit()->isVisibleTo(sp) && sp->udpPortBox()->isVisibleTo(sp));
+    sp->udpPortBox()->setValue(port);
+    sp->columnsEdit()->setText(QStringLiteral("gx [deg/s],gy [deg/s],gz [deg/s],ax [g],ay [g],az [g]"));
+    sp->sampleRateBox()->setValue(100.0);
+    // A reflection is refused where it was typed, in the window's words, and Connect does not start.
+    sp->axesEdit()->setText(QStringLiteral("x,y,-z"));
+    QVERIFY(sp->axesEdit()->property("invalid").toBool());
+    QVERIFY(sp->axesEdit()->toolTip().contains(QStringLiteral("reflection")));
+    QVERIFY(!sp->axesEdit()->toolTip().contains(QStringLiteral("--")));
+    QTest::mouseClick(sp->connectButton(), Qt::LeftButton);
+    QCOMPARE(w.source(), MainWindow::Source::Offline);
+    sp->axesEdit()->setText(QStringLiteral("x,-y,-z"));
+    QVERIFY(!sp->axesEdit()->property("invalid").toBool());
+    QCOMPARE(sp->text().axes, std::string("x,-y,-z"));
+    QTest::mouseClick(sp->connectButton(), Qt::LeftButton);
+    QCOMPARE(w.source(), MainWindow::Source::Serial);
+    QUdpSocket device;
+    // 1 deg/s about sensor y, gravity on sensor +z (z up): body y rate -1 deg/s, body z accel -1 g.
+    for (int k = 0; k < 300 && w.session()->raw().size() < 150; ++k) {
+      const QByteArray line("0.0,1.0,0.0,0.0,0.0,1.0\n");
+      device.writeDatagram(line, QHostAddress::LocalHost, port);
+      QTest::qWait(5);
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(w.session()->raw().size() >= 150, kWait_ms);
+    const History& raw = w.session()->raw();
+    QVERIFY(std::abs(static_cast<double>(raw.channel(SessionModel::kGyroY)[10]) + 1.0) < 1e-5);
+    QVERIFY(std::abs(static_cast<double>(raw.channel(SessionModel::kAccelZ)[10]) + 9.80665) < 1e-5);
+    QVERIFY(std::abs(raw.time()[11] - raw.time()[10] - 0.01) < 1e-9);  // timed by the sample rate
+    QTest::mouseClick(sp->disconnectButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(w.session()->complete(), kWait_ms);
   }
 
   void emulatorButtonConnectsToStrapdownEmulate() {

@@ -18,14 +18,6 @@
 
 namespace sd::ui {
 
-// v modulo m in [0, m) (m <= 0: v itself); a value a rounding step below m reads 0, as a compass does.
-inline double wrapped(double v, double m) {
-  if (!(m > 0.0)) return v;
-  double w = std::fmod(v, m);
-  if (w < 0.0) w += m;
-  return w >= m - 1e-9 * m ? 0.0 : w;
-}
-
 // A round tick step (1, 2, 5 x 10^k) giving about `ticks` intervals over `span`.
 inline double niceStep(double span, int ticks) {
   const double raw = span / ticks;
@@ -87,11 +79,6 @@ class AxisLayer : public QGraphicsItem {
     update();
   }
   const QString& yTitle() const { return y_title_; }
-  // Value labels modulo m (0: as they are), TimePlot::setValueModulus.
-  void setLabelModulus(double m) {
-    modulus_ = m;
-    lo_ = hi_ = 0.0;  // relabel at the next setRanges
-  }
   // The time axis [t0, t1] (ticks on multiples of a round step, about 6 intervals, labels %.6g) and
   // the value axis [lo, hi] over the plot area: linear with ticks on multiples of `step` labelled
   // %.4g, or log10 (step ignored) with ticks on the decades labelled %g. Unchanged inputs cost nothing.
@@ -123,7 +110,7 @@ class AxisLayer : public QGraphicsItem {
         for (double v : values_) {
           const double u = log ? std::log10(v) : v;
           y_.push_back({area.bottom() - (u - a) / (b - a) * area.height(),
-                        label(QString::asprintf(log ? "%g" : "%.4g", wrapped(v, modulus_)))});
+                        label(QString::asprintf(log ? "%g" : "%.4g", v))});
         }
       }
       update();
@@ -177,7 +164,7 @@ class AxisLayer : public QGraphicsItem {
   }
   QRectF area_;
   double left_ = 66, bottom_ = 38;
-  double t0_ = 0, t1_ = 0, lo_ = 0, hi_ = 0, step_ = 0, modulus_ = 0;
+  double t0_ = 0, t1_ = 0, lo_ = 0, hi_ = 0, step_ = 0;
   bool log_ = false;
   std::vector<Tick> x_, y_;
   std::vector<double> values_;

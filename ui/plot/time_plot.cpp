@@ -190,11 +190,6 @@ void TimePlot::addSeries(const SeriesSpec& spec) {
   applyPens();
 }
 
-void TimePlot::setValueModulus(double m) {
-  modulus_ = m;
-  axes_->setLabelModulus(m);
-}
-
 void TimePlot::setDark(bool dark) {
   dark_ = dark;
   chart()->setTheme(dark ? QChart::ChartThemeDark : QChart::ChartThemeLight);
@@ -306,7 +301,8 @@ void TimePlot::refresh() {
     const QList<QPointF>& pts = series_[i].points;
     line.clear();
     cuts.clear();
-    // One polyline per stretch between link gaps: no line is drawn across a gap (nothing was measured).
+    // One polyline per stretch between link gaps (nothing was measured there) and, for angles, between
+    // wraps (the reduced points of a column are in time order, so a wrap is a step between two of them).
     std::size_t g = 0;
     QPolygonF part;
     for (qsizetype k = 0; k <= pts.size(); ++k) {
@@ -315,6 +311,7 @@ void TimePlot::refresh() {
         while (g < gaps_->size() && (*gaps_)[g].second <= pts[k - 1].x()) ++g;
         cut = g < gaps_->size() && pts[k - 1].x() <= (*gaps_)[g].first && pts[k].x() >= (*gaps_)[g].second;
       }
+      if (!cut && k > 0 && modulus_ > 0.0) cut = std::abs(pts[k].y() - pts[k - 1].y()) > 0.5 * modulus_;
       if (cut && !part.isEmpty()) {
         // Dashed (1-sigma) lines keep their polyline: the dash pattern follows the path.
         if (!series_[i].spec.dashed) compactColumns(part);
@@ -411,7 +408,12 @@ void TimePlot::updateReadout() {
         have_t = true;
       }
       const float v = h.channel(b.spec.channel)[h.nearest(t)];
-      if (std::isfinite(v)) value = QString::number(wrapped(static_cast<double>(v), modulus_), 'f', 2);
+      if (std::isfinite(v)) {
+        double x = static_cast<double>(v);
+        if (modulus_ > 0.0) x = std::fmod(std::fmod(x, modulus_) + modulus_, modulus_);
+        value = QString::number(x, 'f', 2);
+        if (modulus_ > 0.0 && value.toDouble() >= modulus_) value = QString::number(0.0, 'f', 2);  // 359.999 reads 0.00
+      }
     }
     parts.push_back({b.spec.color, b.spec.name + QLatin1Char(' ') + value + QStringLiteral("    ")});
     plain += b.spec.name + QLatin1Char(' ') + value + QLatin1Char(' ');

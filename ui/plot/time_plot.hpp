@@ -60,9 +60,10 @@ class TimePlot : public QChartView {
   void setStationary(const Intervals* intervals) { stationary_ = intervals; }
   // Link gaps: shaded grey, and every trace is cut there (nothing was measured).
   void setGaps(const Intervals* intervals) { gaps_ = intervals; }
-  // Values shown modulo `m` (tick labels and readout; 0 = as they are): a heading traced continuously
-  // through north reads as a compass does, 0..360 deg, without a 360 deg jump in the trace.
-  void setValueModulus(double m);
+  // The values are angles modulo `m` (0: plain values), e.g. a heading in [0, 360) deg: the trace is
+  // cut where it wraps (a step of more than m / 2) instead of drawing a line across the plot, and
+  // the readout shows the value in [0, m).
+  void setValueModulus(double m) { modulus_ = m; }
   void setAnnotations(const AnnotationModel* model) { annotations_ = model; }
   // Extra text after the readout values at a time (e.g. 1-sigma figures).
   void setExtraReadout(std::function<QString(double)> f) { extra_readout_ = std::move(f); }
