@@ -196,6 +196,10 @@ void ExportCsvWriter::write(const ExportRow& row) {
   if (!ok()) return;
   const ImuSample& s = *row.sample;
   const PipelineOutput& o = *row.output;
+  if (!finiteSolution(o.nav, error_)) {
+    failed_ = true;
+    return;
+  }
   const OutputAttitudeDeg att = outputAttitudeDeg(tracker_.update(o.nav.C_n_b));  // as NavCsvWriter
   const bool rates = s.has(sample_flags::kHasRates);
   const Eigen::Vector3d gyro = rates ? s.gyro_rad_s : Eigen::Vector3d(s.dtheta_rad / s.dt_s);

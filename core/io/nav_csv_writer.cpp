@@ -31,8 +31,22 @@ NavCsvWriter::NavCsvWriter(const std::string& path, std::vector<std::string> ext
 
 NavCsvWriter::~NavCsvWriter() = default;
 
+bool finiteSolution(const NavState& s, std::string& why) {
+  if (std::isfinite(s.time_s) && std::isfinite(s.lat_rad) && std::isfinite(s.lon_rad) && std::isfinite(s.height_m) &&
+      s.vel_n_m_s.allFinite() && s.C_n_b.allFinite())
+    return true;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "the solution is not finite at %.9g s (it diverged): nothing is written", s.time_s);
+  why = buf;
+  return false;
+}
+
 void NavCsvWriter::write(const NavState& s, const std::vector<double>& extra) {
   if (!ok()) return;
+  if (!finiteSolution(s, error_)) {
+    failed_ = true;
+    return;
+  }
   const OutputAttitudeDeg a = outputAttitudeDeg(tracker_.update(s.C_n_b));
   // Latitude and longitude to 1e-12 deg (0.1 um); heights to 1 um; velocities to 1 nm/s.
   int n = std::fprintf(file_, "%.9f,%.12f,%.12f,%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f", s.time_s,

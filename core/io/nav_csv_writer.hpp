@@ -22,6 +22,10 @@ struct OutputAttitudeDeg {
 };
 OutputAttitudeDeg outputAttitudeDeg(const EulerAngles& e);
 
+// The last guard before a file: a solution with a non-finite time, position, velocity or attitude is
+// never written (it would be garbage reported as success). False with `why` naming the time.
+bool finiteSolution(const NavState& s, std::string& why);
+
 class NavCsvWriter {
  public:
   // Opens `path` for writing ("-" is stdout). Check ok() / error().
@@ -33,7 +37,8 @@ class NavCsvWriter {
   bool ok() const { return file_ != nullptr && !failed_; }
   const std::string& error() const { return error_; }
 
-  // Writes one row; `extra` must hold one value per extra column (printed with %.9g).
+  // Writes one row; `extra` must hold one value per extra column (printed with %.9g; NaN there means
+  // "not defined", e.g. a 1-sigma without aiding). A non-finite solution fails the file (finiteSolution).
   void write(const NavState& s, const std::vector<double>& extra = {});
   // Flushes, closes and renames the file into place; returns false (with error()) when anything failed
   // to reach the disk. Without close() (an error path) the destructor leaves no file behind.

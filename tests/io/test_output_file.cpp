@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 
+#include "core/io/nav_csv_writer.hpp"
 #include "core/io/output_file.hpp"
 #include "tests/test_util.hpp"
 
@@ -58,4 +61,25 @@ TEST(OutputFile, AFailedOpenSaysWhy) {
   EXPECT_FALSE(out.ok());
   EXPECT_NE(out.error().find("cannot open for writing: No such file or directory"), std::string::npos) << out.error();
   EXPECT_FALSE(out.commit());
+}
+
+TEST(OutputFile, ANonFiniteSolutionIsNeverWritten) {
+  // Issue 19: no NaN or infinity reaches a file. A diverged solution fails the writer: the old file
+  // stays as it was, and the message names the time.
+  const std::string path = test::writeFile("of_nan.csv", "old\n");
+  NavState s;
+  s.time_s = 1.5;
+  {
+    NavCsvWriter w(path, {"sigma_n_m"});
+    ASSERT_TRUE(w.ok()) << w.error();
+    w.write(s, {std::nan("")});  // NaN in an extra column means "not defined": fine
+    EXPECT_TRUE(w.ok());
+    s.time_s = 2.25;
+    s.vel_n_m_s.y() = std::numeric_limits<double>::infinity();
+    w.write(s);
+    EXPECT_FALSE(w.ok());
+    EXPECT_FALSE(w.close());
+    EXPECT_NE(w.error().find("not finite at 2.25 s"), std::string::npos) << w.error();
+  }
+  EXPECT_EQ(test::readFile(path), "old\n");
 }
