@@ -11,13 +11,33 @@
 #include <QSvgGenerator>
 #include <QTextOption>
 #include <cmath>
+#include <cstdio>
 
+#include "core/io/output_file.hpp"
 #include "core/nav/units.hpp"
 #include "report/plot_painter.hpp"
 
 namespace sd::report {
 
 namespace {
+
+// Writes through `write(partial path)` and renames the result onto `path` only when it succeeded; a
+// path written in place (a device, a FIFO) is written directly. A failed rename sets `why`.
+template <typename Write>
+bool writeWhole(const QString& path, QString& why, Write write) {
+  const std::string target = path.toStdString(), partial = partialPathFor(target);
+  if (!write(partial.empty() ? path : QString::fromStdString(partial))) {
+    if (!partial.empty()) std::remove(partial.c_str());
+    return false;
+  }
+  std::string error;
+  if (!partial.empty() && !renameIntoPlace(partial, target, error)) {
+    // The reason alone: "PATH: write failed: ..." without its PATH.
+    why = QString::fromStdString(error.rfind(target + ": ", 0) == 0 ? error.substr(target.size() + 2) : error);
+    return false;
+  }
+  return true;
+}
 
 constexpr int kPdfDpi = 300;
 
@@ -183,9 +203,10 @@ void budgetTable(PageFlow& flow, const ReportData& d) {
 
 }  // namespace
 
-bool writePdfReport(const ReportData& data, const QString& path, QString* error) {
+// The report into `path` as it is given; false with the reason alone in `error`.
+static bool writePdfReportTo(const ReportData& data, const QString& path, QString* error) {
   auto fail = [&](const QString& why) {
-    if (error) *error = path + QStringLiteral(": ") + why;
+    if (error) *error = why;
     return false;
   };
   if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance())) return fail(QStringLiteral("needs a QGuiApplication"));
@@ -229,6 +250,13 @@ bool writePdfReport(const ReportData& data, const QString& path, QString* error)
   return true;
 }
 
+bool writePdfReport(const ReportData& data, const QString& path, QString* error) {
+  QString inner, why;
+  const bool ok = writeWhole(path, why, [&](const QString& target) { return writePdfReportTo(data, target, &inner); });
+  if (!ok && error) *error = path + QStringLiteral(": ") + (why.isEmpty() ? inner : why);
+  return ok;
+}
+
 bool writePlotImages(const ReportData& data, const QString& dir, ImageFormat format, QStringList* written,
                      QString* error) {
   auto fail = [&](const QString& where, const QString& why) {
@@ -250,25 +278,34 @@ bool writePlotImages(const ReportData& data, const QString& dir, ImageFormat for
         const double pt = kDpi / 72.0;
         paintFigure(p, QRectF(12.0 * pt, 10.0 * pt, image.width() - 24.0 * pt, image.height() - 20.0 * pt), data, f, pt);
       }
-      if (!image.save(path, "PNG")) return fail(path, QStringLiteral("cannot write"));
+      QString why;
+      if (!writeWhole(path, why, [&](const QString& target) { return image.save(target, "PNG"); }))
+        return fail(path, why.isEmpty() ? QStringLiteral("cannot write") : why);
       if (written) written->push_back(path);
     } else {
       const QString path = QDir(dir).filePath(figureName(f) + QStringLiteral(".svg"));
       constexpr int kDpi = 90;  // QSvgGenerator's default
       const QSize size(1000, f == Figure::Attitude ? 800 : 580);
-      QSvgGenerator svg;
-      svg.setFileName(path);
-      svg.setResolution(kDpi);
-      svg.setSize(size);
-      svg.setViewBox(QRect(QPoint(0, 0), size));
-      svg.setTitle(q(data.title) + QStringLiteral(": ") + figureName(f));
-      svg.setDescription(q(data.subtitle));
-      QPainter p;
-      if (!p.begin(&svg)) return fail(path, QStringLiteral("cannot open for writing"));
-      const double pt = kDpi / 72.0;
-      p.fillRect(QRectF(QPointF(0, 0), QSizeF(size)), Qt::white);
-      paintFigure(p, QRectF(12.0 * pt, 10.0 * pt, size.width() - 24.0 * pt, size.height() - 20.0 * pt), data, f, pt);
-      if (!p.end() || QFileInfo(path).size() <= 0) return fail(path, QStringLiteral("write failed"));
+      QString why = QStringLiteral("write failed");
+      auto paint = [&](const QString& target) {
+        QSvgGenerator svg;
+        svg.setFileName(target);
+        svg.setResolution(kDpi);
+        svg.setSize(size);
+        svg.setViewBox(QRect(QPoint(0, 0), size));
+        svg.setTitle(q(data.title) + QStringLiteral(": ") + figureName(f));
+        svg.setDescription(q(data.subtitle));
+        QPainter p;
+        if (!p.begin(&svg)) {
+          why = QStringLiteral("cannot open for writing");
+          return false;
+        }
+        const double pt = kDpi / 72.0;
+        p.fillRect(QRectF(QPointF(0, 0), QSizeF(size)), Qt::white);
+        paintFigure(p, QRectF(12.0 * pt, 10.0 * pt, size.width() - 24.0 * pt, size.height() - 20.0 * pt), data, f, pt);
+        return p.end() && QFileInfo(target).size() > 0;
+      };
+      if (!writeWhole(path, why, paint)) return fail(path, why);
       if (written) written->push_back(path);
     }
   }

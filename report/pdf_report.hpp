@@ -17,12 +17,13 @@ class QGuiApplication;
 
 namespace sd::report {
 
-// Writes the report to `path`; false with `error` = "path: reason".
+// Writes the report to `path`, whole or not at all (a partial file renamed into place, as every output:
+// core/io/output_file.hpp); false with `error` = "path: reason".
 bool writePdfReport(const ReportData& data, const QString& path, QString* error);
 
 enum class ImageFormat { Png, Svg };
-// Writes attitude, velocity, position and track .png or .svg into `dir` (created when missing); the
-// paths written go to `written`. False with `error`.
+// Writes attitude, velocity, position and track .png or .svg into `dir` (created when missing), each
+// whole or not at all; the paths written go to `written`. False with `error`.
 bool writePlotImages(const ReportData& data, const QString& dir, ImageFormat format, QStringList* written,
                      QString* error);
 

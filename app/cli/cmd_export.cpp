@@ -448,16 +448,8 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     }
     QString qerror;
     if (pdf_path) {
-      // Written to a partial file and renamed, as every other output (core/io/output_file.hpp).
-      const std::string partial = partialPathFor(*pdf_path);
-      const std::string target = partial.empty() ? *pdf_path : partial;
-      if (!report::writePdfReport(data, QString::fromStdString(target), &qerror)) {
-        if (!partial.empty()) std::remove(partial.c_str());
+      if (!report::writePdfReport(data, QString::fromStdString(*pdf_path), &qerror)) {
         io.err << "strapdown export: " << qerror.toStdString() << '\n';
-        return kExitInput;
-      }
-      if (!partial.empty() && !renameIntoPlace(partial, *pdf_path, error)) {
-        io.err << "strapdown export: " << error << '\n';
         return kExitInput;
       }
       io.out << "report       " << *pdf_path << '\n';

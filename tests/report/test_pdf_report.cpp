@@ -74,6 +74,10 @@ TEST(PdfReport, ExportWritesThePdfAndThePlots) {
     EXPECT_TRUE(std::filesystem::exists(e.png + "/" + name + ".png")) << name;
     EXPECT_TRUE(std::filesystem::exists(e.svg + "/" + name + ".svg")) << name;
   }
+  // Each written whole through a partial file renamed into place: none is left behind.
+  for (const std::string& dir : {e.png, e.svg, std::filesystem::path(e.pdf).parent_path().string()})
+    for (const auto& f : std::filesystem::directory_iterator(dir))
+      EXPECT_EQ(f.path().filename().string().find(".partial-"), std::string::npos) << f.path();
 }
 
 TEST(PdfReport, PagesRenderAndAreNotBlank) {
