@@ -16,6 +16,7 @@
 #include "app/cli/export_outputs.hpp"
 #include "app/cli/initial_state_options.hpp"
 #include "app/cli/input_options.hpp"
+#include "app/cli/detector_options.hpp"
 #include "app/cli/mount_options.hpp"
 #include "app/cli/output_check.hpp"
 #include "core/io/export_run.hpp"
@@ -68,8 +69,10 @@ settings and annotations the operator entered (journal.jsonl, docs/run-format.md
   --init-lla LAT,LON,H start position, degrees and metres (default: the run's journal, else its
                        run.json "initial"; required for a file)
   --init-vel VN,VE,VD  start velocity NED, m/s (default: the run's, else 0,0,0)
-  --init-rpy R,P,Y     start attitude, degrees (default: the run's, else 0,0,0; the vehicle's with a
+  --init-rpy R,P,Y     start attitude, degrees (default: the run's; for a file without it, roll and
+                       pitch are levelled from the start rest as `process` does; the vehicle's with a
                        mount)
+  --init-yaw Y         start yaw in degrees, with roll and pitch levelled from the start rest
   --gravity MODEL      wgs84 (default) or seed
   --height-hold        hold the start height
   --aiding MODE        none, zupt or zupt+nhc (default: the run's journal, else none)
@@ -139,12 +142,13 @@ bool readText(const std::string& from, std::string& text, std::string& error) {
 }
 
 int runExport(const std::vector<std::string>& argv, Io io) {
-  std::set<std::string> valued =
+  std::set<std::string> valued = withStationarityOptions(
       withInputOptions({"csv", "json", "pdf", "png", "svg", "kml", "gpx", "from", "to", "init-lla", "init-vel",
-                        "init-rpy", "gravity", "aiding", "imu", "rest-capture-s", "input-columns", "mount-rpy"});
+                        "init-rpy", "init-yaw", "gravity", "aiding", "imu", "rest-capture-s", "input-columns",
+                        "mount-rpy"}));
   const Args args(argv, valued, {"help", "height-hold", "smooth"});
   if (args.flag("help")) {
-    io.out << exportHelp() << '\n' << kInputOptionsHelp;
+    io.out << exportHelp() << '\n' << kInputOptionsHelp << '\n' << kStationarityOptionsHelp;
     return kExitOk;
   }
   if (args.positional().size() != 1) throw UsageError("expected exactly one RUN folder or FILE");
@@ -197,6 +201,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   for (const auto& p : journal.problems) io.err << "strapdown export: " << input << "/" << p << '\n';
   applyJournal(journal, options);
   const bool smooth = aidingOptionsFrom(args, options);
+  stationarityOptionsFrom(args, options);  // as process: the profile's defaults, then the options given
   const bool aided = options.aiding != AidingMode::None;
   const std::string aiding_name = aidingModeName(options.aiding);
   InitialStateDeg init;
@@ -211,6 +216,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
                           meta.has_initial ? ""
                           : is_run         ? "--init-lla is needed: " + meta_path + " has no initial position"
                                            : "--init-lla is needed for a file (only run folders carry a start position)");
+  const bool levelled = levelUnlessGiven(args, meta.has_initial, init, options);
   applyInitialState(init, options.initial);
   // A run keeps the mount it was recorded with; --mount-rpy overrides it.
   if (const JsonValue* m = meta.root.find("mount"); m && m->type == JsonValue::Type::Object) {
@@ -292,7 +298,8 @@ int runExport(const std::vector<std::string>& argv, Io io) {
       "settings.time_range_s = [" + num(from_s) + ", " + num(to_s) + "]",
       "initial.lat_deg,lon_deg,height_m = " + num(lla[0]) + ", " + num(lla[1]) + ", " + num(lla[2]),
       "initial.vel_n_m_s = " + num(vel[0]) + ", " + num(vel[1]) + ", " + num(vel[2]),
-      "initial.roll_deg,pitch_deg,yaw_deg = " + num(rpy[0]) + ", " + num(rpy[1]) + ", " + num(rpy[2]),
+      levelled ? "initial.roll_deg,pitch_deg = levelled from the start rest; yaw_deg = " + num(rpy[2])
+               : "initial.roll_deg,pitch_deg,yaw_deg = " + num(rpy[0]) + ", " + num(rpy[1]) + ", " + num(rpy[2]),
       "calibration.gyro_bias_rad_s = " + num(options.gyro_bias_rad_s.x()) + ", " + num(options.gyro_bias_rad_s.y()) +
           ", " + num(options.gyro_bias_rad_s.z()) + " (subtracted from every sample" +
           (journal.calibration_applied ? ", from the run's journal)" : ")"),
@@ -369,6 +376,11 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     take(pipeline->push(s));
   }
   if (pipeline) take(pipeline->finish());
+  if (pipeline && levelled) {  // the JSON gives the levelled start (the vehicle's with a mount)
+    const EulerAngles e = eulerFromDcm(pipeline->initialOutput().nav.C_n_b);
+    init.rpy[0] = units::radToDeg(e.roll_rad);
+    init.rpy[1] = units::radToDeg(e.pitch_rad);
+  }
   if (smooth && pipeline) {
     pipeline->smooth(kept);
     for (std::size_t i = 0; i < kept_samples.size(); ++i) emitRow(kept_samples[i], kept[i + 1]);

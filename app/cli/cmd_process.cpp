@@ -215,12 +215,7 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
     }
   }
   InitialStateDeg init = initialStateFrom(args, defaults, missing_lla);
-  if (args.has("init-rpy") && args.has("init-yaw")) throw UsageError("--init-yaw: give either --init-rpy or --init-yaw");
-  if (!args.has("init-rpy") && !run_attitude) {
-    options.level_from_rest = true;
-    options.user_yaw = args.has("init-yaw");
-    init.rpy[2] = args.number("init-yaw", 0.0);
-  }
+  levelUnlessGiven(args, run_attitude, init, options);
   applyInitialState(init, options.initial);
   if (const auto g = args.value("gravity")) {
     const auto m = gravityModelFromString(*g);

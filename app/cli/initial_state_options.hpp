@@ -8,6 +8,7 @@
 #include "app/cli/args.hpp"
 #include "core/nav/nav_state.hpp"
 #include "core/nav/units.hpp"
+#include "core/pipeline/pipeline.hpp"
 
 namespace sd::cli {
 
@@ -40,6 +41,19 @@ inline void applyInitialState(const InitialStateDeg& s, NavState& nav) {
   nav.height_m = s.lla[2];
   nav.vel_n_m_s = {s.vel[0], s.vel[1], s.vel[2]};
   nav.setAttitude({units::degToRad(s.rpy[0]), units::degToRad(s.rpy[1]), units::degToRad(s.rpy[2])});
+}
+
+// Without --init-rpy and without an attitude the input records (a run's "initial"), roll and pitch are
+// levelled from the start rest (PipelineOptions::level_from_rest) and yaw is --init-yaw, else 0. The
+// one rule of `process` and `export`. True when levelling.
+inline bool levelUnlessGiven(const Args& args, bool recorded_attitude, InitialStateDeg& init, PipelineOptions& o) {
+  if (args.has("init-rpy") && args.has("init-yaw")) throw UsageError("--init-yaw: give either --init-rpy or --init-yaw");
+  if (args.has("init-rpy") || recorded_attitude) return false;
+  o.level_from_rest = true;
+  o.user_yaw = args.has("init-yaw");
+  init.rpy[0] = init.rpy[1] = 0.0;
+  init.rpy[2] = args.number("init-yaw", 0.0);
+  return true;
 }
 
 }  // namespace sd::cli

@@ -205,6 +205,39 @@ TEST(CliExport, SolutionMatchesProcessToItsPrintedPrecision) {
   }
 }
 
+TEST(CliExport, AFileWithoutAStartAttitudeIsLevelledAsProcessLevelsIt) {
+  // Issue 20: without --init-rpy a file's roll and pitch come from its start rest, in export as in
+  // process, so both give the same solution (before: export started level and a 10 deg tilt put
+  // gravity into the horizontal channels). 8 s at rest, rolled 10 deg.
+  const double roll = 10.0 * M_PI / 180.0, g = 9.80;
+  std::string text = "# time_s dtheta_x dtheta_y dtheta_z dvel_x dvel_y dvel_z\n";
+  for (int k = 1; k <= 1600; ++k) {
+    const double n = 1e-3 * std::sin(0.37 * k);  // a little deterministic noise for the rest's figures
+    char line[256];
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", 10.0 + k * kDt, 1e-6 * n, -1e-6 * n,
+                  0.0, n * kDt, -g * std::sin(roll) * kDt, -g * std::cos(roll) * kDt);
+    text += line;
+  }
+  const std::string input = test::writeFile("export_tilted.txt", text);
+  const std::string proc = test::scratchPath("export_tilted_process.csv"), out = test::scratchPath("export_tilted.csv");
+  const auto p = runCli({"process", input, "--format", "increments", "--init-lla", "40.75,-89.67,250", "--output", proc});
+  ASSERT_EQ(p.code, 0) << p.err;
+  const auto r = runCli({"export", input, "--format", "increments", "--init-lla", "40.75,-89.67,250", "--csv", out,
+                         "--columns", "time_s,lat_deg,lon_deg,height_m,roll_deg"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(test::readFile(out).find("initial.roll_deg,pitch_deg = levelled from the start rest"), std::string::npos);
+  const Csv a = parseCsv(out), q = parseCsv(proc);
+  ASSERT_EQ(q.rows.size(), a.rows.size() + 1);
+  for (std::size_t i = 0; i < a.rows.size(); i += 97) {
+    EXPECT_NEAR(d(a.rows[i][1]), d(q.rows[i + 1][1]), 1e-12) << i;
+    EXPECT_NEAR(d(a.rows[i][3]), d(q.rows[i + 1][3]), 1e-6) << i;
+  }
+  // Levelled: the roll is the tilt (to the noise), and the unit stays put (mm over 8 s, not the
+  // 0.5 g x t^2 / 2 = 50 m a level start would give).
+  EXPECT_NEAR(d(a.rows.back()[4]), 10.0, 0.05);
+  EXPECT_NEAR(d(a.rows.back()[1]), 40.75, 1e-6);
+}
+
 TEST(CliExport, TimeRangeAndAidedColumns) {
   const std::string run = writeRun("export_run_c");
   const std::string out = test::scratchPath("export_c.csv");
