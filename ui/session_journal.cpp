@@ -40,7 +40,8 @@ std::vector<JournalEntry> settingsEntries(const SettingsPanel* p) {
   out.push_back(aiding);
   JournalEntry detector("detector");
   const auto kind = static_cast<DetectorKind>(p->detectorBox()->currentData().toInt());
-  detector.text("detector", std::string(toString(kind)))
+  detector.text("profile", std::string(toString(p->profile())))
+      .text("detector", std::string(toString(kind)))
       .integer("window", p->windowBox()->value())
       .number("multiplier", p->multiplierBox()->value())
       .flag("thresholds_from_rest", p->thresholdsFromRest())
@@ -201,6 +202,7 @@ void applyJournalToWindow(const SessionJournal& j, SettingsPanel* panel, Annotat
   }
   if (j.detector) {
     const JournalDetector& d = *j.detector;
+    panel->setProfile(motionProfileFromString(d.profile).value_or(MotionProfile::Cart));
     panel->detectorBox()->setCurrentIndex(panel->detectorBox()->findData(static_cast<int>(d.kind)));
     panel->windowBox()->setValue(d.window);
     panel->multiplierBox()->setValue(d.multiplier);

@@ -109,6 +109,13 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   aid->addRow(QStringLiteral("false alarm [-]"), false_alarm_);
 
   auto* det = group(QStringLiteral("Stationary detector"));
+  profile_ = new QComboBox(this);
+  profile_->addItem(QStringLiteral("cart (wheels, stops of seconds)"), static_cast<int>(MotionProfile::Cart));
+  profile_->addItem(QStringLiteral("foot (stances of 0.1-0.6 s)"), static_cast<int>(MotionProfile::Foot));
+  profile_->setToolTip(QStringLiteral("the motion profile that sets the detector and aiding defaults, as the "
+                                      "command line's --profile (docs/aiding.md); the foot's GLRT is set by the "
+                                      "profile"));
+  det->addRow(QStringLiteral("profile"), profile_);
   kind_ = new QComboBox(this);
   for (DetectorKind k : {DetectorKind::Variance, DetectorKind::Glrt, DetectorKind::Seed})
     kind_->addItem(QString::fromLatin1(toString(k).data(), static_cast<qsizetype>(toString(k).size())),
@@ -171,6 +178,7 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   connect(aiding_, &QComboBox::currentIndexChanged, this, &SettingsPanel::onEdited);
   connect(estimate_mount_, &QCheckBox::toggled, this, &SettingsPanel::onEdited);
   connect(kind_, &QComboBox::currentIndexChanged, this, &SettingsPanel::onEdited);
+  connect(profile_, &QComboBox::currentIndexChanged, this, &SettingsPanel::onEdited);
   connect(window_, &QSpinBox::valueChanged, this, &SettingsPanel::onEdited);
   connect(residual_window_, &QSpinBox::valueChanged, this, &SettingsPanel::onEdited);
   connect(multiplier_, &QDoubleSpinBox::valueChanged, this, &SettingsPanel::onEdited);
@@ -211,14 +219,24 @@ void SettingsPanel::onEdited() {
   residual_window_->setEnabled(aided);
   estimate_mount_->setEnabled(aiding_->currentData().toInt() == static_cast<int>(AidingMode::ZuptNhc));
   false_alarm_->setEnabled(aided);
-  // Fixed thresholds are the variance detector's (Seed has the report's, GLRT its noise sigmas).
+  // Fixed thresholds are the variance detector's (Seed has the report's, GLRT its noise sigmas). The
+  // foot profile sets its own detector (a GLRT on 20 ms with a stance-motion allowance).
+  const bool cart = profile() == MotionProfile::Cart;
   const bool variance = kind_->currentData().toInt() == static_cast<int>(DetectorKind::Variance);
-  threshold_mode_->setEnabled(variance);
-  multiplier_->setEnabled(!variance || thresholdsFromRest());
+  kind_->setEnabled(cart);
+  window_->setEnabled(cart);
+  residual_window_->setEnabled(cart && aided);
+  threshold_mode_->setEnabled(cart && variance);
+  multiplier_->setEnabled(cart && (!variance || thresholdsFromRest()));
+  for (QLineEdit* e : var_) e->setEnabled(cart);
   const QString why = invalidReason();
   status_->setText(why.isEmpty() ? QString() : QStringLiteral("Not re-run: ") + why);
   if (why.isEmpty()) Q_EMIT changed();
 }
+
+MotionProfile SettingsPanel::profile() const { return static_cast<MotionProfile>(profile_->currentData().toInt()); }
+
+void SettingsPanel::setProfile(MotionProfile p) { profile_->setCurrentIndex(profile_->findData(static_cast<int>(p))); }
 
 std::optional<PipelineOptions> SettingsPanel::options() const {
   if (!invalidReason().isEmpty()) return std::nullopt;
@@ -229,14 +247,20 @@ std::optional<PipelineOptions> SettingsPanel::options() const {
   o.initial.setAttitude({units::degToRad(number(roll_)), units::degToRad(number(pitch_)),
                          units::degToRad(number(yaw_))});
   o.aiding = static_cast<AidingMode>(aiding_->currentData().toInt());
+  applyMotionProfile(profile(), o);  // its defaults; for the cart the fields below then say the rest
   o.mount = {units::degToRad(number(mount_roll_)), units::degToRad(number(mount_pitch_)),
              units::degToRad(number(mount_yaw_))};
   o.aiding_options.estimate_mount = estimate_mount_->isEnabled() && estimate_mount_->isChecked();
+  o.residual.false_alarm = number(false_alarm_);
+  if (profile() == MotionProfile::Foot) {
+    o.gyro_bias_rad_s = gyro_bias_rad_s_;
+    o.accel_bias_m_s2 = accel_bias_m_s2_;
+    return o;
+  }
   o.detector.kind = static_cast<DetectorKind>(kind_->currentData().toInt());
   o.detector.window = window_->value();
   o.detector.multiplier = multiplier_->value();
   o.residual.window = residual_window_->value();
-  o.residual.false_alarm = number(false_alarm_);
   if (o.detector.kind == DetectorKind::Variance && !thresholdsFromRest()) {
     // statistic = max over axes of window variance / threshold, against 1
     o.detector_from_rest = false;
@@ -329,6 +353,7 @@ void SettingsPanel::save(QSettings& s) const {
   s.setValue(QStringLiteral("accel_bias_m_s2"), QVariantList{accel_bias_m_s2_.x(), accel_bias_m_s2_.y(), accel_bias_m_s2_.z()});
   s.setValue(QStringLiteral("aiding"), aiding_->currentData());
   s.setValue(QStringLiteral("estimate_mount"), estimate_mount_->isChecked());
+  s.setValue(QStringLiteral("profile"), profile_->currentData());
   s.setValue(QStringLiteral("detector"), kind_->currentData());
   s.setValue(QStringLiteral("window"), window_->value());
   s.setValue(QStringLiteral("multiplier"), multiplier_->value());
@@ -344,6 +369,7 @@ void SettingsPanel::restore(const QSettings& s) {
   }
   if (const QVariant v = s.value(g + QStringLiteral("aiding")); v.isValid()) aiding_->setCurrentIndex(aiding_->findData(v.toInt()));
   if (const QVariant v = s.value(g + QStringLiteral("estimate_mount")); v.isValid()) estimate_mount_->setChecked(v.toBool());
+  if (const QVariant v = s.value(g + QStringLiteral("profile")); v.isValid()) profile_->setCurrentIndex(profile_->findData(v.toInt()));
   if (const QVariant v = s.value(g + QStringLiteral("detector")); v.isValid()) kind_->setCurrentIndex(kind_->findData(v.toInt()));
   if (const QVariant v = s.value(g + QStringLiteral("window")); v.isValid()) window_->setValue(v.toInt());
   if (const QVariant v = s.value(g + QStringLiteral("multiplier")); v.isValid()) multiplier_->setValue(v.toDouble());

@@ -8,6 +8,7 @@
 #include <QWidget>
 #include <optional>
 
+#include "core/pipeline/motion_profile.hpp"
 #include "core/pipeline/pipeline.hpp"
 
 class QCheckBox;
@@ -62,6 +63,10 @@ class SettingsPanel : public QWidget {
   QLineEdit* field(const QString& name) const;
   QComboBox* aidingBox() const { return aiding_; }
   QComboBox* detectorBox() const { return kind_; }
+  QComboBox* profileBox() const { return profile_; }
+  // The motion profile (cart or foot, as --profile): its defaults under the fields' settings.
+  MotionProfile profile() const;
+  void setProfile(MotionProfile p);
   QSpinBox* windowBox() const { return window_; }
   QDoubleSpinBox* multiplierBox() const { return multiplier_; }
   QSpinBox* residualWindowBox() const { return residual_window_; }
@@ -84,7 +89,7 @@ class SettingsPanel : public QWidget {
   QLineEdit *mount_roll_, *mount_pitch_, *mount_yaw_;
   QCheckBox* estimate_mount_;
   QLineEdit* var_[6];
-  QComboBox *aiding_, *kind_, *threshold_mode_;
+  QComboBox *aiding_, *profile_, *kind_, *threshold_mode_;
   QPushButton *level_, *gyrocompass_, *clear_calibration_;
   QLabel *align_status_, *calibration_;
   Eigen::Vector3d gyro_bias_rad_s_ = Eigen::Vector3d::Zero();

@@ -39,13 +39,14 @@ inline std::set<std::string> withStationarityOptions(std::set<std::string> own) 
 
 // The profile's defaults, then the operator's explicit settings on top.
 inline void stationarityOptionsFrom(const Args& args, PipelineOptions& o) {
-  MotionProfile profile = MotionProfile::Cart;
+  // A run's journal may have set the profile already (the window's choice); --profile overrides it.
+  MotionProfile profile = motionProfileFromString(o.profile_name).value_or(MotionProfile::Cart);
   if (const auto p = args.value("profile")) {
     const auto m = motionProfileFromString(*p);
     if (!m) throw UsageError("--profile: expected cart or foot, got '" + *p + "'");
     profile = *m;
+    applyMotionProfile(profile, o);
   }
-  applyMotionProfile(profile, o);
   if (const auto d = args.value("detector")) {
     if (*d == "residual") {
       o.residual_detector = true;

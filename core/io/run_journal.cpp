@@ -1,5 +1,7 @@
 #include "core/io/run_journal.hpp"
 
+#include "core/pipeline/motion_profile.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -84,6 +86,8 @@ std::string foldEntry(const JsonValue& e, SessionJournal& j) {
     d.window = static_cast<int>(numberAt(e, "window", d.window));
     d.multiplier = numberAt(e, "multiplier", d.multiplier);
     d.thresholds_from_rest = boolAt(e, "thresholds_from_rest", true);
+    d.profile = e.stringOr("profile", "cart");
+    if (!motionProfileFromString(d.profile)) return "detector: profile must be cart or foot, got '" + d.profile + "'";
     vector3At(e, "gyro_var_rad2_s2", d.gyro_var_rad2_s2);
     vector3At(e, "accel_var_m2_s4", d.accel_var_m2_s4);
     if (d.window < 2 || !(d.multiplier > 0.0)) return "detector: window must be >= 2 and multiplier positive";
@@ -279,7 +283,9 @@ void applyJournal(const SessionJournal& j, PipelineOptions& o) {
     o.residual.window = j.aiding->residual_window;
     o.residual.false_alarm = j.aiding->false_alarm;
   }
-  if (j.detector) {
+  if (j.detector && j.detector->profile == "foot") {
+    applyMotionProfile(MotionProfile::Foot, o);  // as the window's panel: the profile sets the detector
+  } else if (j.detector) {
     const JournalDetector& d = *j.detector;
     o.detector.kind = d.kind;
     o.detector.window = d.window;
@@ -386,6 +392,7 @@ bool readRunSession(const std::string& dir, RunJsonContent& meta, SessionJournal
   if (journal.detector) {
     const JournalDetector& d = *journal.detector;
     std::vector<JsonMember> t = {
+        {"profile", jsonTextValue(d.profile)},
         {"detector", jsonTextValue(std::string(toString(d.kind)))},
         {"window_samples", jsonNumberValue(d.window)},
         {"multiplier", jsonNumberValue(d.multiplier)},

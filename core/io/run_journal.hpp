@@ -88,6 +88,7 @@ struct JournalInitial {
 };
 
 struct JournalDetector {
+  std::string profile = "cart";  // the motion profile (motion_profile.hpp); the foot's sets the detector
   DetectorKind kind = DetectorKind::Variance;
   int window = 17;
   double multiplier = 2.45;

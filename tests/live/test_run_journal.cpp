@@ -13,6 +13,7 @@
 #include <regex>
 
 #include "core/io/run_journal.hpp"
+#include "core/pipeline/motion_profile.hpp"
 #include "core/io/run_writer.hpp"
 #include "core/nav/units.hpp"
 #include "tests/cli_test_util.hpp"
@@ -222,6 +223,29 @@ TEST_F(JournaledRun, AJournaledMountIsTheMountTheRunIsProcessedWith) {
   EXPECT_NEAR(o.mount.pitch_rad, units::degToRad(2.0), 1e-15);
   EXPECT_NEAR(o.mount.yaw_rad, units::degToRad(5.0), 1e-15);
   EXPECT_FALSE(o.aiding_options.estimate_mount);
+}
+
+TEST(RunJournal, AJournaledFootProfileIsTheProfileTheRunIsProcessedWith) {
+  const std::string dir = test::scratchPath("journal_foot");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    RunJournal j(dir);
+    JournalEntry d("detector");
+    d.text("profile", "foot").text("detector", "glrt").integer("window", 17).number("multiplier", 2.45);
+    d.flag("thresholds_from_rest", true);
+    ASSERT_TRUE(j.append(d, 1.0));
+  }
+  SessionJournal j;
+  std::string error;
+  ASSERT_TRUE(readRunJournal(dir, j, error)) << error;
+  PipelineOptions o, foot;
+  applyJournal(j, o);
+  applyMotionProfile(MotionProfile::Foot, foot);
+  EXPECT_EQ(o.profile_name, "foot");
+  EXPECT_EQ(o.detector.window_s, foot.detector.window_s);
+  EXPECT_FALSE(o.residual_detector);
+  EXPECT_FALSE(o.aiding_options.zaru);
 }
 
 TEST_F(JournaledRun, AppliedGyroBiasTurnsTheHeadingByBiasTimesDuration) {

@@ -3,6 +3,7 @@
 // view while data keeps arriving and being recorded, a settings change re-running the live solution),
 // fixed per-axis thresholds, the help dialog in sync with the menus, errors reported once.
 #include <QAction>
+#include <QComboBox>
 #include <QDialog>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -233,6 +234,32 @@ class PanelsTest : public QObject {
                              kWait_ms);
     QVERIFY2(std::abs(nav.channel(SessionModel::kStatistic)[k] / stat - 2.0f) < 1e-4f,
              qPrintable(QString::number(nav.channel(SessionModel::kStatistic)[k] / stat)));
+  }
+
+  // Issue 20: the window offers the command line's motion profiles; the foot's sets the detector (a
+  // GLRT on 20 ms, no look-ahead, no ZARU), the fields the cart uses go grey, and the run follows.
+  void footProfileSetsTheDetectorAsTheCommandLineDoes() {
+    MainWindow w(false);
+    w.show();
+    w.openFile(file_);
+    QVERIFY(test_ui::waitRun(w, 0));
+    QCOMPARE(w.lastRunOptions()->profile_name, std::string("cart"));
+    const quint64 job = w.session()->job();
+    w.panel()->setProfile(MotionProfile::Foot);
+    QVERIFY(test_ui::waitRun(w, job));
+    const PipelineOptions& o = *w.lastRunOptions();
+    PipelineOptions foot;
+    applyMotionProfile(MotionProfile::Foot, foot);
+    QCOMPARE(o.profile_name, std::string("foot"));
+    QVERIFY(o.detector.kind == DetectorKind::Glrt);
+    QCOMPARE(o.detector.window_s, foot.detector.window_s);
+    QCOMPARE(o.residual_detector, false);
+    QCOMPARE(o.zupt_lookahead_s, 0.0);
+    QCOMPARE(o.aiding_options.zaru, false);
+    QVERIFY(!w.panel()->detectorBox()->isEnabled());
+    QVERIFY(!w.panel()->field(QStringLiteral("var_gx"))->isEnabled());
+    w.panel()->setProfile(MotionProfile::Cart);
+    QVERIFY(w.panel()->detectorBox()->isEnabled());
   }
 
   void helpListsEveryShortcutAndErrorsOnce() {
