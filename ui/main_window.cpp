@@ -109,6 +109,14 @@ MainWindow::MainWindow(bool persist, QWidget* parent)
       source_panel_->setReplayPosition(file_end_s_);
     }
     run_state_ = QStringLiteral("processed");
+    if (last_options_ && last_options_->level_from_rest && !session_->nav().empty()) {
+      // Say what levelling found: the first output is the levelled start.
+      const History& nav = session_->nav();
+      panel_->setAlignmentMessage(QStringLiteral("levelled from the still start: roll %1, pitch %2 deg")
+                                      .arg(static_cast<double>(nav.channel(SessionModel::kRoll)[0]), 0, 'f', 2)
+                                      .arg(static_cast<double>(nav.channel(SessionModel::kPitch)[0]), 0, 'f', 2),
+                                  false);
+    }
     refreshPlots();
     updateStatus();
     Q_EMIT runFinished(job);

@@ -109,12 +109,21 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
   auto owned = std::make_unique<Pipeline>(options);
   Pipeline& pipeline = *owned;
   auto b = newBatch();
-  b->outputs.push_back(pipeline.current());
+  // The start state first, as a solution file's first row: levelled once the start rest has ended
+  // (outputs wait for it), so it goes out with the first outputs.
+  bool started = false;
+  auto take = [&](const std::vector<PipelineOutput>& outs) {
+    if (!started && !outs.empty()) {
+      started = true;
+      b->outputs.push_back(pipeline.initialOutput());
+    }
+    for (const PipelineOutput& o : outs) b->outputs.push_back(o);
+  };
   const double t_end = options.initial.time_s + request.limit_s;  // the limit counts from the run's start
   for (std::size_t i = 0; i < samples.size(); ++i) {
     ImuSample s = samples[i];
     if (s.time_s > t_end) break;
-    for (const PipelineOutput& o : pipeline.push(s)) b->outputs.push_back(o);
+    take(pipeline.push(s));
     const auto r = sampleRates(s);
     b->rates.push_back({s.time_s, r.head<3>(), r.tail<3>()});
     if (i % kBatch == kBatch - 1) {
@@ -126,9 +135,11 @@ void ReprocessWorker::run(quint64 job, const RunRequest& request) {
     deliver(job, std::move(b), false);
     follow_ = std::move(owned);
     follow_job_ = job;
+    follow_started_ = started;
     return;
   }
-  for (const PipelineOutput& o : pipeline.finish()) b->outputs.push_back(o);
+  take(pipeline.finish());
+  if (!started) b->outputs.push_back(pipeline.initialOutput());  // no sample at all: the start alone
   deliver(job, std::move(b), false);
   Q_EMIT finished(job);
 }
@@ -147,7 +158,12 @@ void ReprocessWorker::feed(quint64 job, const live::LiveBatchPtr& live) {
   if (!follow_ || follow_job_ != job || superseded(job)) return;
   auto b = std::make_shared<SessionBatch>();
   for (const ImuSample& s : live->samples) {
-    for (const PipelineOutput& o : follow_->push(s)) b->outputs.push_back(o);
+    const auto& outs = follow_->push(s);
+    if (!follow_started_ && !outs.empty()) {  // the start state first (see run())
+      follow_started_ = true;
+      b->outputs.push_back(follow_->initialOutput());
+    }
+    for (const PipelineOutput& o : outs) b->outputs.push_back(o);
     const auto r = sampleRates(s);
     b->rates.push_back({s.time_s, r.head<3>(), r.tail<3>()});
   }
@@ -157,7 +173,9 @@ void ReprocessWorker::feed(quint64 job, const live::LiveBatchPtr& live) {
 void ReprocessWorker::endFollow(quint64 job) {
   if (!follow_ || follow_job_ != job) return;
   auto b = std::make_shared<SessionBatch>();
-  for (const PipelineOutput& o : follow_->finish()) b->outputs.push_back(o);
+  const auto& outs = follow_->finish();
+  if (!follow_started_) b->outputs.push_back(follow_->initialOutput());
+  for (const PipelineOutput& o : outs) b->outputs.push_back(o);
   follow_.reset();
   if (superseded(job)) return;
   deliver(job, std::move(b), false);

@@ -71,6 +71,7 @@ class ReprocessWorker : public QObject {
   // Follow mode: the pipeline of job follow_job_, kept between feed() calls.
   std::unique_ptr<Pipeline> follow_;
   quint64 follow_job_ = 0;
+  bool follow_started_ = false;  // the start state went out (it waits for the start rest)
 };
 
 // GUI-side owner: a worker thread, job ids, and the connection to the model.

@@ -31,7 +31,8 @@ std::vector<JournalEntry> settingsEntries(const SettingsPanel* p) {
       .vector3("vel_n_m_s", Eigen::Vector3d::Zero())
       .number("roll_deg", fieldValue(p, "roll"))
       .number("pitch_deg", fieldValue(p, "pitch"))
-      .number("yaw_deg", fieldValue(p, "yaw"));
+      .number("yaw_deg", fieldValue(p, "yaw"))
+      .flag("level_from_rest", p->levelFromRest());
   out.push_back(initial);
   JournalEntry aiding("aiding");
   aiding.text("mode", aidingModeName(static_cast<AidingMode>(p->aidingBox()->currentData().toInt())))
@@ -194,6 +195,7 @@ void applyJournalToWindow(const SessionJournal& j, SettingsPanel* panel, Annotat
   if (j.initial) {
     panel->setInitialPosition(j.initial->lat_deg, j.initial->lon_deg, j.initial->height_m);
     panel->setInitialAttitude(j.initial->roll_deg, j.initial->pitch_deg, j.initial->yaw_deg);
+    panel->setLevelFromRest(j.initial->level_from_rest);
   }
   if (j.aiding) {
     panel->setAiding(j.aiding->mode);

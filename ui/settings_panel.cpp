@@ -66,6 +66,12 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   att->addRow(QStringLiteral("roll [deg]"), roll_);
   att->addRow(QStringLiteral("pitch [deg]"), pitch_);
   att->addRow(QStringLiteral("yaw [deg]"), yaw_);
+  auto_level_ = new QCheckBox(QStringLiteral("roll and pitch from the still start"), this);
+  auto_level_->setChecked(true);
+  auto_level_->setToolTip(QStringLiteral("level from the mean specific force of the first seconds at rest, as the "
+                                         "command line does without --init-rpy; typing a roll or pitch, or an "
+                                         "attitude from a run, a journal or Level, turns it off"));
+  att->addRow(auto_level_);
   level_ = new QPushButton(QStringLiteral("Level from accelerometers"), this);
   level_->setToolTip(QStringLiteral("roll and pitch from the mean specific force of the still start "
                                     "(or of the Calibrate dock's capture window)"));
@@ -179,6 +185,9 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   connect(estimate_mount_, &QCheckBox::toggled, this, &SettingsPanel::onEdited);
   connect(kind_, &QComboBox::currentIndexChanged, this, &SettingsPanel::onEdited);
   connect(profile_, &QComboBox::currentIndexChanged, this, &SettingsPanel::onEdited);
+  connect(auto_level_, &QCheckBox::toggled, this, &SettingsPanel::onEdited);
+  // An attitude typed in is the operator's: no levelling over it.
+  for (QLineEdit* e : {roll_, pitch_}) connect(e, &QLineEdit::textEdited, this, [this] { auto_level_->setChecked(false); });
   connect(window_, &QSpinBox::valueChanged, this, &SettingsPanel::onEdited);
   connect(residual_window_, &QSpinBox::valueChanged, this, &SettingsPanel::onEdited);
   connect(multiplier_, &QDoubleSpinBox::valueChanged, this, &SettingsPanel::onEdited);
@@ -246,6 +255,8 @@ std::optional<PipelineOptions> SettingsPanel::options() const {
   o.initial.height_m = number(height_);
   o.initial.setAttitude({units::degToRad(number(roll_)), units::degToRad(number(pitch_)),
                          units::degToRad(number(yaw_))});
+  o.level_from_rest = auto_level_->isChecked();
+  o.user_yaw = true;  // the yaw field is the operator's (Gyrocompass is its own button)
   o.aiding = static_cast<AidingMode>(aiding_->currentData().toInt());
   applyMotionProfile(profile(), o);  // its defaults; for the cart the fields below then say the rest
   o.mount = {units::degToRad(number(mount_roll_)), units::degToRad(number(mount_pitch_)),
@@ -285,7 +296,12 @@ void SettingsPanel::setInitialAttitude(double roll_deg, double pitch_deg, double
   roll_->setText(text(roll_deg));
   pitch_->setText(text(pitch_deg));
   yaw_->setText(text(yaw_deg));
+  auto_level_->setChecked(false);  // a given attitude
 }
+
+bool SettingsPanel::levelFromRest() const { return auto_level_->isChecked(); }
+
+void SettingsPanel::setLevelFromRest(bool level) { auto_level_->setChecked(level); }
 
 void SettingsPanel::setMount(double roll_deg, double pitch_deg, double yaw_deg) {
   auto text = [](double deg) { return QString::number(std::round(deg * 1e6) / 1e6, 'g', 12); };
@@ -354,6 +370,7 @@ void SettingsPanel::save(QSettings& s) const {
   s.setValue(QStringLiteral("aiding"), aiding_->currentData());
   s.setValue(QStringLiteral("estimate_mount"), estimate_mount_->isChecked());
   s.setValue(QStringLiteral("profile"), profile_->currentData());
+  s.setValue(QStringLiteral("level_from_rest"), auto_level_->isChecked());
   s.setValue(QStringLiteral("detector"), kind_->currentData());
   s.setValue(QStringLiteral("window"), window_->value());
   s.setValue(QStringLiteral("multiplier"), multiplier_->value());
@@ -370,6 +387,7 @@ void SettingsPanel::restore(const QSettings& s) {
   if (const QVariant v = s.value(g + QStringLiteral("aiding")); v.isValid()) aiding_->setCurrentIndex(aiding_->findData(v.toInt()));
   if (const QVariant v = s.value(g + QStringLiteral("estimate_mount")); v.isValid()) estimate_mount_->setChecked(v.toBool());
   if (const QVariant v = s.value(g + QStringLiteral("profile")); v.isValid()) profile_->setCurrentIndex(profile_->findData(v.toInt()));
+  if (const QVariant v = s.value(g + QStringLiteral("level_from_rest")); v.isValid()) auto_level_->setChecked(v.toBool());
   if (const QVariant v = s.value(g + QStringLiteral("detector")); v.isValid()) kind_->setCurrentIndex(kind_->findData(v.toInt()));
   if (const QVariant v = s.value(g + QStringLiteral("window")); v.isValid()) window_->setValue(v.toInt());
   if (const QVariant v = s.value(g + QStringLiteral("multiplier")); v.isValid()) multiplier_->setValue(v.toDouble());

@@ -64,6 +64,10 @@ class SettingsPanel : public QWidget {
   QComboBox* aidingBox() const { return aiding_; }
   QComboBox* detectorBox() const { return kind_; }
   QComboBox* profileBox() const { return profile_; }
+  // Roll and pitch levelled from the still start (PipelineOptions::level_from_rest), the default; off
+  // once an attitude is typed or set (setInitialAttitude).
+  bool levelFromRest() const;
+  void setLevelFromRest(bool level);
   // The motion profile (cart or foot, as --profile): its defaults under the fields' settings.
   MotionProfile profile() const;
   void setProfile(MotionProfile p);
@@ -87,7 +91,7 @@ class SettingsPanel : public QWidget {
 
   QLineEdit *lat_, *lon_, *height_, *roll_, *pitch_, *yaw_, *false_alarm_;
   QLineEdit *mount_roll_, *mount_pitch_, *mount_yaw_;
-  QCheckBox* estimate_mount_;
+  QCheckBox *estimate_mount_, *auto_level_;
   QLineEdit* var_[6];
   QComboBox *aiding_, *profile_, *kind_, *threshold_mode_;
   QPushButton *level_, *gyrocompass_, *clear_calibration_;

@@ -216,7 +216,8 @@ int runExport(const std::vector<std::string>& argv, Io io) {
                           meta.has_initial ? ""
                           : is_run         ? "--init-lla is needed: " + meta_path + " has no initial position"
                                            : "--init-lla is needed for a file (only run folders carry a start position)");
-  const bool levelled = levelUnlessGiven(args, meta.has_initial, init, options);
+  levelUnlessGiven(args, meta.has_initial, init, options);
+  const bool levelled = options.level_from_rest;  // here, or by the run's journal (the window's choice)
   applyInitialState(init, options.initial);
   // A run keeps the mount it was recorded with; --mount-rpy overrides it.
   if (const JsonValue* m = meta.root.find("mount"); m && m->type == JsonValue::Type::Object) {

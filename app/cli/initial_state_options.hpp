@@ -48,6 +48,7 @@ inline void applyInitialState(const InitialStateDeg& s, NavState& nav) {
 // one rule of `process` and `export`. True when levelling.
 inline bool levelUnlessGiven(const Args& args, bool recorded_attitude, InitialStateDeg& init, PipelineOptions& o) {
   if (args.has("init-rpy") && args.has("init-yaw")) throw UsageError("--init-yaw: give either --init-rpy or --init-yaw");
+  if (args.has("init-rpy")) o.level_from_rest = false;  // over a journal's "level from the rest"
   if (args.has("init-rpy") || recorded_attitude) return false;
   o.level_from_rest = true;
   o.user_yaw = args.has("init-yaw");

@@ -65,6 +65,7 @@ std::string foldEntry(const JsonValue& e, SessionJournal& j) {
     i.roll_deg = numberAt(e, "roll_deg", 0.0);
     i.pitch_deg = numberAt(e, "pitch_deg", 0.0);
     i.yaw_deg = numberAt(e, "yaw_deg", 0.0);
+    i.level_from_rest = boolAt(e, "level_from_rest", false);
     if (!std::isfinite(i.lat_deg) || !std::isfinite(i.lon_deg) || std::abs(i.lat_deg) > 90.0)
       return "initial: needs a latitude within [-90, 90] deg and a longitude";
     j.initial = i;
@@ -268,6 +269,8 @@ void applyJournal(const SessionJournal& j, PipelineOptions& o) {
     o.initial.height_m = i.height_m;
     o.initial.vel_n_m_s = {i.vel_n_m_s[0], i.vel_n_m_s[1], i.vel_n_m_s[2]};
     o.initial.setAttitude({units::degToRad(i.roll_deg), units::degToRad(i.pitch_deg), units::degToRad(i.yaw_deg)});
+    o.level_from_rest = i.level_from_rest;
+    if (i.level_from_rest) o.user_yaw = true;
   }
   if (j.mount_rpy_deg) {
     const auto& m = *j.mount_rpy_deg;
@@ -369,6 +372,7 @@ bool readRunSession(const std::string& dir, RunJsonContent& meta, SessionJournal
                           {"roll_deg", jsonNumberValue(i.roll_deg)},
                           {"pitch_deg", jsonNumberValue(i.pitch_deg)},
                           {"yaw_deg", jsonNumberValue(i.yaw_deg)},
+                          {"level_from_rest", jsonBoolValue(i.level_from_rest)},
                           {"source", jsonTextValue("journal")}}));
   }
   if (journal.calibration_applied || !journal.captures.empty()) {

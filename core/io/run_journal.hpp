@@ -85,6 +85,7 @@ struct JournalInitial {
   double lat_deg = 0.0, lon_deg = 0.0, height_m = 0.0;
   std::array<double, 3> vel_n_m_s{0.0, 0.0, 0.0};
   double roll_deg = 0.0, pitch_deg = 0.0, yaw_deg = 0.0;
+  bool level_from_rest = false;  // roll and pitch levelled from the still start (then not the above)
 };
 
 struct JournalDetector {

@@ -191,6 +191,38 @@ class CalibrateTest : public QObject {
     QVERIFY(c->capture().has_value());
   }
 
+  // Issue 20: without an attitude entered the window levels roll and pitch from the still start (as
+  // `process` without --init-rpy) and says so; typing a roll or pitch makes the attitude the operator's.
+  void aTiltedStartIsLevelledUnlessAnAttitudeIsTyped() {
+    MainWindow w(false);
+    enterPlace(w.panel());
+    QVERIFY(w.panel()->levelFromRest());  // the default
+    w.panel()->field(QStringLiteral("yaw"))->setText(QStringLiteral("12.5"));
+    w.show();
+    w.openFile(tilted_);
+    QVERIFY(test_ui::waitRun(w, 0));
+    QVERIFY(w.lastRunOptions()->level_from_rest);
+    const History& nav = w.session()->nav();
+    const double n = 5.0 * kRate_hz;  // as in the test below: bias as tilt plus the noise of the mean
+    const double tol_deg = units::radToDeg((kAccelBias_m_s2.head<2>().norm() +
+                                            4.0 * sim::noiseDensities(model_).accelSampleSigma_m_s2(kRate_hz).x() / std::sqrt(n)) /
+                                           9.80);
+    const double roll0 = nav.channel(SessionModel::kRoll)[0], pitch0 = nav.channel(SessionModel::kPitch)[0];
+    QVERIFY2(std::abs(roll0 - 3.0) < tol_deg, qPrintable(QString::number(roll0)));
+    QVERIFY(std::abs(pitch0 + 2.0) < tol_deg);
+    QVERIFY(std::abs(static_cast<double>(nav.channel(SessionModel::kYaw)[0]) - 12.5) < 1e-3);  // the operator's heading
+    QVERIFY2(w.panel()->alignmentMessage().startsWith(QStringLiteral("levelled from the still start: roll")),
+             qPrintable(w.panel()->alignmentMessage()));
+    QLineEdit* roll = w.panel()->field(QStringLiteral("roll"));
+    roll->selectAll();
+    QTest::keyClicks(roll, QStringLiteral("1"));
+    QVERIFY(!w.panel()->levelFromRest());
+    const quint64 job = w.session()->job();
+    QVERIFY(test_ui::waitRun(w, job));
+    QVERIFY(!w.lastRunOptions()->level_from_rest);
+    QVERIFY(std::abs(static_cast<double>(nav.channel(SessionModel::kRoll)[0]) - 1.0) < 1e-4);
+  }
+
   void levelAndGyrocompassOnTiltedStart() {
     MainWindow w(false);
     enterPlace(w.panel());

@@ -211,6 +211,9 @@ class PanelsTest : public QObject {
   void fixedPerAxisThresholdsMoveTheDetector() {
     MainWindow w(false);
     w.show();
+    // The start attitude given (not levelled): the still start then has a verdict at every sample with
+    // fixed thresholds (levelling holds the detector until the rest has been checked for motion).
+    w.panel()->setInitialAttitude(0.0, 0.0, 0.0);
     w.openFile(file_);
     QVERIFY(test_ui::waitRun(w, 0));
     const History& nav = w.session()->nav();
