@@ -1,9 +1,11 @@
 #include "core/calib/alignment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "core/calib/bias_capture.hpp"
+#include "core/calib/segment_stream.hpp"
 #include "core/nav/gravity.hpp"
 #include "core/nav/units.hpp"
 #include "core/nav/wgs84.hpp"
@@ -32,32 +34,47 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
 
 AlignmentResult alignWindow(std::span<const ImuSample> samples, std::size_t begin, std::size_t end,
                             const AlignmentOptions& options) {
-  AlignmentResult r;
   end = std::min(end, samples.size());
+  AlignmentAccumulator acc(end > begin ? end - begin : 0);
+  for (std::size_t k = begin; k < end; ++k) acc.add(samples[k]);
+  return acc.result(options);
+}
+
+AlignmentAccumulator::AlignmentAccumulator(std::size_t n) : n_(n), batch_(n) {}
+
+void AlignmentAccumulator::add(const ImuSample& s) {
+  if (stats_.count() == 0) t0_s_ = s.time_s - s.dt_s;
+  t1_s_ = s.time_s;
+  // Means as sum of increments over total time: exact for increment sources.
+  sum_dtheta_ += s.dtheta_rad;
+  sum_dvel_ += s.dvel_m_s;
+  sum_dt_ += s.dt_s;
+  stats_.add(sampleRates(s));
+  // Batch means: right for the quantised increments of navigation-grade units (see bias_capture.hpp).
+  batch_.add(s);
+}
+
+BiasCaptureResult AlignmentAccumulator::capture(double g_m_s2) const {
+  return captureResult(stats_, t0_s_, t1_s_, g_m_s2);
+}
+
+AlignmentResult AlignmentAccumulator::result(const AlignmentOptions& options) const {
+  AlignmentResult r;
   r.gravity_m_s2 = normalGravity(std::sin(options.lat_rad), options.height_m);
   r.earth_rate_horizontal_rad_s = wgs84::kEarthRate_rad_s * std::cos(options.lat_rad);
   r.euler.yaw_rad = options.user_yaw_rad;
-  if (end <= begin + 1) {
+  if (n_ < 2 || stats_.count() < 2) {
     r.verdict = "window holds fewer than 2 samples: user attitude kept";
     r.C_n_b = dcmFromEuler(r.euler);
     return r;
   }
-  // Means as sum of increments over total time: exact for increment sources.
-  Eigen::Vector3d sum_dtheta = Eigen::Vector3d::Zero(), sum_dvel = Eigen::Vector3d::Zero();
-  double sum_dt = 0.0;
-  for (std::size_t k = begin; k < end; ++k) {
-    sum_dtheta += samples[k].dtheta_rad;
-    sum_dvel += samples[k].dvel_m_s;
-    sum_dt += samples[k].dt_s;
-  }
-  const BiasCaptureResult stats = captureWindow(samples, begin, end);
-  r.samples = end - begin;
+  const BiasCaptureResult stats = capture(9.80665);
+  r.samples = stats_.count();
   r.t0_s = stats.t0_s;
   r.t1_s = stats.t1_s;
-  r.mean_gyro_rad_s = sum_dt > 0 ? Eigen::Vector3d(sum_dtheta / sum_dt) : stats.gyro_mean_rad_s;
-  r.mean_accel_m_s2 = sum_dt > 0 ? Eigen::Vector3d(sum_dvel / sum_dt) : stats.accel_mean_m_s2;
-  // Batch means: right for the quantised increments of navigation-grade units (see bias_capture.hpp).
-  const Eigen::Matrix<double, 6, 1> se = batchMeanStdError(samples, begin, end);
+  r.mean_gyro_rad_s = sum_dt_ > 0 ? Eigen::Vector3d(sum_dtheta_ / sum_dt_) : stats.gyro_mean_rad_s;
+  r.mean_accel_m_s2 = sum_dt_ > 0 ? Eigen::Vector3d(sum_dvel_ / sum_dt_) : stats.accel_mean_m_s2;
+  const Eigen::Matrix<double, 6, 1> se = batch_.stdError();
   r.gyro_std_error_rad_s = se.head<3>();
   r.accel_std_error_m_s2 = se.tail<3>();
   r.measured_rate_norm_rad_s = r.mean_gyro_rad_s.norm();
@@ -114,20 +131,32 @@ AlignmentResult alignWindow(std::span<const ImuSample> samples, std::size_t begi
 std::optional<StationarySegment> quietestWindow(const std::vector<ImuSample>& samples,
                                                 const DetectorOptions& detector, const AlignmentOptions& options,
                                                 const AutoWindowOptions& ao) {
+  return quietestWindow(passesOver(samples), detector, options, ao);
+}
+
+std::optional<StationarySegment> quietestWindow(const SamplePasses& passes, const DetectorOptions& detector,
+                                                const AlignmentOptions& options, const AutoWindowOptions& ao) {
+  const double margin_s = ao.margin_s;
+  const auto raw = findStationarySegments(passes, detector, 0.0);
+  std::vector<SegmentTrim> trims;
+  std::vector<StationarySegment> long_enough;
+  for (const auto& seg : mergeSegments(passes, raw, ao.max_gap_s, ao.max_gap_rotation_rad))
+    if (seg.t1_s - seg.t0_s >= ao.min_duration_s + 2.0 * margin_s) long_enough.push_back(seg), trims.emplace_back(seg, margin_s);
+  visitSegments(passes, long_enough, [&](std::size_t i, std::size_t k, const ImuSample& s) { trims[i].add(k, s); });
+  std::vector<StationarySegment> windows;
+  std::vector<AlignmentAccumulator> sums;
+  for (const auto& t : trims) {
+    const StationarySegment seg = t.result();
+    if (seg.end <= seg.begin + 1) continue;
+    windows.push_back(seg);
+    sums.emplace_back(seg.end - seg.begin);
+  }
+  visitSegments(passes, windows, [&](std::size_t i, std::size_t, const ImuSample& s) { sums[i].add(s); });
   std::optional<StationarySegment> best;
   double best_sigma = 1e300;
-  const double margin_s = ao.margin_s;
-  const auto raw = findStationarySegments(samples, detector, 0.0);
-  for (StationarySegment seg : mergeSegments(samples, raw, ao.max_gap_s, ao.max_gap_rotation_rad)) {
-    if (seg.t1_s - seg.t0_s < ao.min_duration_s + 2.0 * margin_s) continue;
-    while (seg.begin < seg.end && samples[seg.begin].time_s - seg.t0_s < margin_s) ++seg.begin;
-    while (seg.end > seg.begin && seg.t1_s - samples[seg.end - 1].time_s < margin_s) --seg.end;
-    if (seg.end <= seg.begin + 1) continue;
-    seg.t0_s = samples[seg.begin].time_s - samples[seg.begin].dt_s;
-    seg.t1_s = samples[seg.end - 1].time_s;
-    AlignmentOptions o = options;
-    const AlignmentResult a = alignWindow(samples, seg.begin, seg.end, o);
-    if (a.level_ok && a.heading_sigma_rad < best_sigma) best_sigma = a.heading_sigma_rad, best = seg;
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    const AlignmentResult a = sums[i].result(options);
+    if (a.level_ok && a.heading_sigma_rad < best_sigma) best_sigma = a.heading_sigma_rad, best = windows[i];
   }
   return best;
 }

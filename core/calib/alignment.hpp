@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/calib/axis_stats.hpp"
+#include "core/calib/bias_capture.hpp"
 #include "core/calib/stationary_detector.hpp"
 #include "core/calib/stationary_search.hpp"
 #include "core/nav/imu_sample.hpp"
@@ -57,6 +59,25 @@ double headingFromEarthRate(const Eigen::Vector3d& w_b_rad_s, double roll_rad, d
 AlignmentResult alignWindow(std::span<const ImuSample> samples, std::size_t begin, std::size_t end,
                             const AlignmentOptions& options);
 
+// alignWindow one sample at a time, for a window of `n` samples known in advance (a file read twice:
+// once to find the window, once to feed it). Holds sums only; alignWindow is this on a span.
+class AlignmentAccumulator {
+ public:
+  explicit AlignmentAccumulator(std::size_t n);
+  void add(const ImuSample& s);
+  AlignmentResult result(const AlignmentOptions& options) const;
+  // The window's per-sample statistics (captureWindow's), with g for the sensor units.
+  BiasCaptureResult capture(double g_m_s2) const;
+
+ private:
+  std::size_t n_;
+  Eigen::Vector3d sum_dtheta_ = Eigen::Vector3d::Zero(), sum_dvel_ = Eigen::Vector3d::Zero();
+  double sum_dt_ = 0.0;
+  RunningStats<6> stats_;
+  BatchMeanAccumulator batch_;
+  double t0_s_ = 0.0, t1_s_ = 0.0;
+};
+
 struct AutoWindowOptions {
   double min_duration_s = 60.0;  // after merging and trimming
   double margin_s = 1.0;         // trimmed at each end (the detector's window reaches past a motion)
@@ -68,6 +89,10 @@ struct AutoWindowOptions {
 // sigma; nullopt when there is none.
 std::optional<StationarySegment> quietestWindow(const std::vector<ImuSample>& samples,
                                                 const DetectorOptions& detector, const AlignmentOptions& options,
+                                                const AutoWindowOptions& auto_options = {});
+// The same in four passes (segments, merge, trim, alignment of each candidate), holding sums only.
+std::optional<StationarySegment> quietestWindow(const SamplePasses& passes, const DetectorOptions& detector,
+                                                const AlignmentOptions& options,
                                                 const AutoWindowOptions& auto_options = {});
 
 }  // namespace sd

@@ -1,5 +1,6 @@
 #include "core/calib/bias_capture.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
@@ -8,8 +9,7 @@
 
 namespace sd {
 
-namespace {
-BiasCaptureResult makeResult(const RunningStats<6>& st, double t0, double t1, double g) {
+BiasCaptureResult captureResult(const RunningStats<6>& st, double t0, double t1, double g) {
   BiasCaptureResult r;
   r.samples = st.count();
   r.t0_s = t0;
@@ -26,7 +26,6 @@ BiasCaptureResult makeResult(const RunningStats<6>& st, double t0, double t1, do
   r.accel_sigma_m_s2 = st.variance().tail<3>().cwiseSqrt();
   return r;
 }
-}  // namespace
 
 BiasCapture::BiasCapture(const BiasCaptureOptions& options) : options_(options) {}
 
@@ -54,7 +53,7 @@ CaptureState BiasCapture::update(const ImuSample& sample, bool stationary) {
   return state_;
 }
 
-BiasCaptureResult BiasCapture::result() const { return makeResult(stats_, t0_s_, t1_s_, options_.g_m_s2); }
+BiasCaptureResult BiasCapture::result() const { return captureResult(stats_, t0_s_, t1_s_, options_.g_m_s2); }
 
 BiasCaptureResult captureWindow(std::span<const ImuSample> samples, std::size_t begin, std::size_t end,
                                 double g_m_s2) {
@@ -62,7 +61,7 @@ BiasCaptureResult captureWindow(std::span<const ImuSample> samples, std::size_t 
   for (std::size_t k = begin; k < end && k < samples.size(); ++k) st.add(sampleRates(samples[k]));
   const double t0 = begin < samples.size() ? samples[begin].time_s - samples[begin].dt_s : 0.0;
   const double t1 = end > begin && end - 1 < samples.size() ? samples[end - 1].time_s : t0;
-  return makeResult(st, t0, t1, g_m_s2);
+  return captureResult(st, t0, t1, g_m_s2);
 }
 
 }  // namespace sd
@@ -72,26 +71,32 @@ namespace sd {
 Eigen::Matrix<double, 6, 1> batchMeanStdError(std::span<const ImuSample> samples, std::size_t begin,
                                               std::size_t end, std::size_t blocks) {
   end = std::min(end, samples.size());
-  const std::size_t n = end > begin ? end - begin : 0;
-  if (blocks < 2 || n < 2 * blocks) {
-    RunningStats<6> st;
-    for (std::size_t k = begin; k < end; ++k) st.add(sampleRates(samples[k]));
-    return st.stdError();
+  BatchMeanAccumulator acc(end > begin ? end - begin : 0, blocks);
+  for (std::size_t k = begin; k < end; ++k) acc.add(samples[k]);
+  return acc.stdError();
+}
+
+BatchMeanAccumulator::BatchMeanAccumulator(std::size_t n, std::size_t blocks)
+    : per_(blocks > 0 ? n / blocks : 0), blocks_(blocks), batched_(blocks >= 2 && n >= 2 * blocks) {}
+
+void BatchMeanAccumulator::add(const ImuSample& s) {
+  if (!batched_) {
+    all_.add(sampleRates(s));
+    return;
   }
-  const std::size_t per = n / blocks;
-  RunningStats<6> means;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    // Block mean rate as sum of increments / sum of dt (exact for increment sources).
-    Eigen::Matrix<double, 6, 1> sum = Eigen::Matrix<double, 6, 1>::Zero();
-    double dt = 0.0;
-    for (std::size_t k = begin + b * per; k < begin + (b + 1) * per; ++k) {
-      sum.head<3>() += samples[k].dtheta_rad;
-      sum.tail<3>() += samples[k].dvel_m_s;
-      dt += samples[k].dt_s;
-    }
-    means.add(dt > 0 ? Eigen::Matrix<double, 6, 1>(sum / dt) : sum);
-  }
-  return means.stdError();
+  if (k_++ >= per_ * blocks_) return;  // the remainder after the last full block
+  // Block mean rate as sum of increments / sum of dt (exact for increment sources).
+  sum_.head<3>() += s.dtheta_rad;
+  sum_.tail<3>() += s.dvel_m_s;
+  dt_ += s.dt_s;
+  if (k_ % per_ != 0) return;
+  means_.add(dt_ > 0 ? Eigen::Matrix<double, 6, 1>(sum_ / dt_) : sum_);
+  sum_.setZero();
+  dt_ = 0.0;
+}
+
+Eigen::Matrix<double, 6, 1> BatchMeanAccumulator::stdError() const {
+  return batched_ ? means_.stdError() : all_.stdError();
 }
 
 }  // namespace sd

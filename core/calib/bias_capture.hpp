@@ -53,6 +53,9 @@ class BiasCapture {
   double t0_s_ = 0.0, t1_s_ = 0.0;
 };
 
+// The result for statistics gathered elsewhere (captureWindow's, or a window read sample by sample).
+BiasCaptureResult captureResult(const RunningStats<6>& stats, double t0_s, double t1_s, double g_m_s2 = 9.80665);
+
 // Statistics of a whole window without a detector (every sample counted).
 BiasCaptureResult captureWindow(std::span<const ImuSample> samples, std::size_t begin, std::size_t end,
                                 double g_m_s2 = 9.80665);
@@ -68,5 +71,21 @@ namespace sd {
 // otherwise returns the white-noise sigma/sqrt(n). Order: gyro xyz [rad/s], accel xyz [m/s^2].
 Eigen::Matrix<double, 6, 1> batchMeanStdError(std::span<const ImuSample> samples, std::size_t begin,
                                               std::size_t end, std::size_t blocks = 30);
+
+// batchMeanStdError one sample at a time, for a window whose length `n` is known in advance: feed its
+// samples in order. Holds one block's sums.
+class BatchMeanAccumulator {
+ public:
+  explicit BatchMeanAccumulator(std::size_t n, std::size_t blocks = 30);
+  void add(const ImuSample& s);
+  Eigen::Matrix<double, 6, 1> stdError() const;
+
+ private:
+  std::size_t per_ = 0, blocks_ = 0, k_ = 0;
+  bool batched_ = false;
+  RunningStats<6> all_, means_;
+  Eigen::Matrix<double, 6, 1> sum_ = Eigen::Matrix<double, 6, 1>::Zero();
+  double dt_ = 0.0;
+};
 
 }  // namespace sd

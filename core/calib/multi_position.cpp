@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+
+#include "core/calib/segment_stream.hpp"
 
 namespace sd {
 
@@ -119,18 +122,41 @@ std::optional<AccelCalibration> calibrateAccelerometers(const std::vector<Eigen:
 std::vector<Eigen::Vector3d> staticPoseMeans(const std::vector<ImuSample>& samples, const DetectorOptions& detector,
                                              double min_pose_s, double margin_s,
                                              std::vector<StationarySegment>* segments) {
+  return staticPoseMeans(passesOver(samples), detector, min_pose_s, margin_s, segments);
+}
+
+// Two passes: the segments, then each one's trimmed mean. A sample after the first kept one waits in
+// `pending` until a later sample shows it is not in the trimmed tail (at most margin_s of samples).
+std::vector<Eigen::Vector3d> staticPoseMeans(const SamplePasses& passes, const DetectorOptions& detector,
+                                             double min_pose_s, double margin_s,
+                                             std::vector<StationarySegment>* segments) {
+  const auto segs = findStationarySegments(passes, detector, min_pose_s + 2 * margin_s);
   std::vector<Eigen::Vector3d> out;
-  for (StationarySegment seg : findStationarySegments(samples, detector, min_pose_s + 2 * margin_s)) {
-    while (seg.begin < seg.end && samples[seg.begin].time_s - seg.t0_s < margin_s) ++seg.begin;
-    while (seg.end > seg.begin && seg.t1_s - samples[seg.end - 1].time_s < margin_s) --seg.end;
-    if (seg.end <= seg.begin) continue;
+  if (segs.empty()) return out;
+  struct Pose {
+    SegmentTrim trim;
     Eigen::Vector3d dv = Eigen::Vector3d::Zero();
     double dt = 0.0;
-    for (std::size_t k = seg.begin; k < seg.end; ++k) dv += samples[k].dvel_m_s, dt += samples[k].dt_s;
-    if (!(dt > 0)) continue;
-    out.push_back(dv / dt);
-    seg.t0_s = samples[seg.begin].time_s - samples[seg.begin].dt_s;
-    seg.t1_s = samples[seg.end - 1].time_s;
+    std::vector<std::pair<Eigen::Vector3d, double>> pending;
+  };
+  std::vector<Pose> poses;
+  for (const auto& seg : segs) poses.push_back({SegmentTrim(seg, margin_s), Eigen::Vector3d::Zero(), 0.0, {}});
+  visitSegments(passes, segs, [&](std::size_t i, std::size_t k, const ImuSample& s) {
+    Pose& p = poses[i];
+    const auto v = p.trim.add(k, s);
+    if (v == SegmentTrim::Verdict::Tail) {
+      p.pending.emplace_back(s.dvel_m_s, s.dt_s);
+    } else if (v == SegmentTrim::Verdict::Kept) {
+      for (const auto& [dv, dt] : p.pending) p.dv += dv, p.dt += dt;
+      p.pending.clear();
+      p.dv += s.dvel_m_s, p.dt += s.dt_s;
+    }
+  });
+  for (const Pose& p : poses) {
+    const StationarySegment seg = p.trim.result();
+    if (seg.end <= seg.begin) continue;
+    if (!(p.dt > 0)) continue;
+    out.push_back(p.dv / p.dt);
     if (segments) segments->push_back(seg);
   }
   return out;

@@ -43,6 +43,9 @@ std::optional<AccelCalibration> calibrateAccelerometers(const std::vector<Eigen:
 std::vector<Eigen::Vector3d> staticPoseMeans(const std::vector<ImuSample>& samples, const DetectorOptions& detector,
                                              double min_pose_s, double margin_s,
                                              std::vector<StationarySegment>* segments = nullptr);
+std::vector<Eigen::Vector3d> staticPoseMeans(const SamplePasses& passes, const DetectorOptions& detector,
+                                             double min_pose_s, double margin_s,
+                                             std::vector<StationarySegment>* segments = nullptr);
 
 // Number of pose directions at least min_angle_rad apart (greedy).
 std::size_t distinctPoses(const std::vector<Eigen::Vector3d>& pose_means, double min_angle_rad);

@@ -6,6 +6,7 @@ list(APPEND STRAPDOWN_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/error_budget.cpp
   ${CMAKE_CURRENT_LIST_DIR}/multi_position.cpp
   ${CMAKE_CURRENT_LIST_DIR}/seed_filters.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/segment_stream.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stationary_detector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stationary_search.cpp
   ${CMAKE_CURRENT_LIST_DIR}/start_rest.cpp

@@ -3,68 +3,116 @@
 #include <algorithm>
 
 #include "core/calib/axis_stats.hpp"
+#include "core/calib/segment_stream.hpp"
 
 namespace sd {
 
-DetectorOptions optionsFromQuietestBlock(const std::vector<ImuSample>& samples, const DetectorOptions& base,
-                                         std::size_t block_samples) {
-  block_samples = std::max<std::size_t>(block_samples, 2);
-  const std::size_t blocks = samples.size() / block_samples;
-  if (blocks == 0) return optionsFromRest(samples, base);
-  std::vector<Eigen::Matrix<double, 6, 1>> var(blocks);
-  for (std::size_t b = 0; b < blocks; ++b) {
-    RunningStats<6> st;
-    for (std::size_t k = b * block_samples; k < (b + 1) * block_samples; ++k) st.add(sampleRates(samples[k]));
-    var[b] = st.variance();
-  }
+QuietestBlockSearch::QuietestBlockSearch(std::size_t block_samples) : block_(std::max<std::size_t>(block_samples, 2)) {}
+
+void QuietestBlockSearch::add(const ImuSample& s) {
+  st_.add(sampleRates(s));
+  if (st_.count() < block_) return;
+  var_.push_back(st_.variance());
+  st_ = RunningStats<6>();
+}
+
+std::size_t QuietestBlockSearch::quietest() const {
+  const std::size_t blocks = var_.size();
+  if (blocks == 0) return 0;
   Eigen::Matrix<double, 6, 1> median;
+  std::vector<double> col(blocks);
   for (int i = 0; i < 6; ++i) {
-    std::vector<double> col(blocks);
-    for (std::size_t b = 0; b < blocks; ++b) col[b] = var[b](i);
+    for (std::size_t b = 0; b < blocks; ++b) col[b] = var_[b](i);
     std::nth_element(col.begin(), col.begin() + static_cast<std::ptrdiff_t>(blocks / 2), col.end());
     median(i) = std::max(col[blocks / 2], 1e-300);
   }
   std::size_t best = 0;
   double best_score = 1e300;
   for (std::size_t b = 0; b < blocks; ++b) {
-    const double score = var[b].cwiseQuotient(median).sum();
+    const double score = var_[b].cwiseQuotient(median).sum();
     if (score < best_score) best_score = score, best = b;
   }
-  const auto first = samples.begin() + static_cast<std::ptrdiff_t>(best * block_samples);
-  return optionsFromRest(std::vector<ImuSample>(first, first + static_cast<std::ptrdiff_t>(block_samples)), base);
+  return best;
+}
+
+DetectorOptions optionsFromQuietestBlock(const std::vector<ImuSample>& samples, const DetectorOptions& base,
+                                         std::size_t block_samples) {
+  return optionsFromQuietestBlock(passesOver(samples), base, block_samples);
+}
+
+DetectorOptions optionsFromQuietestBlock(const SamplePasses& passes, const DetectorOptions& base,
+                                         std::size_t block_samples) {
+  QuietestBlockSearch search(block_samples);
+  passes([&](const ImuSample& s) { return search.add(s), true; });
+  return optionsFromQuietestBlock(passes, base, search);
+}
+
+DetectorOptions optionsFromQuietestBlock(const SamplePasses& passes, const DetectorOptions& base,
+                                         const QuietestBlockSearch& search) {
+  // No full block: the whole (short) recording is the rest.
+  const std::size_t first = search.blocks() == 0 ? 0 : search.quietest() * search.blockSamples();
+  const std::size_t end = search.blocks() == 0 ? static_cast<std::size_t>(-1) : first + search.blockSamples();
+  std::vector<ImuSample> block;
+  std::size_t k = 0;
+  passes([&](const ImuSample& s) {
+    if (k >= first) block.push_back(s);
+    return ++k < end;
+  });
+  return optionsFromRest(block, base);
+}
+
+SegmentFinder::SegmentFinder(const DetectorOptions& options, double min_duration_s)
+    : lookback_(static_cast<std::size_t>(options.kind == DetectorKind::Seed ? options.seed_range : options.window - 1)),
+      min_duration_s_(min_duration_s),
+      start_s_(lookback_ + 1, 0.0) {}
+
+void SegmentFinder::close() {
+  cur_.end = k_;
+  cur_.t1_s = last_time_s_;
+  if (cur_.t1_s - cur_.t0_s >= min_duration_s_) out_.push_back(cur_);
+  floor_index_ = k_;
+  in_ = false;
+}
+
+void SegmentFinder::add(const ImuSample& s, bool stationary) {
+  start_s_[k_ % start_s_.size()] = s.time_s - s.dt_s;
+  if (stationary && !in_) {
+    in_ = true;
+    cur_.begin = std::max(floor_index_, k_ >= lookback_ ? k_ - lookback_ : 0);
+    cur_.t0_s = start_s_[cur_.begin % start_s_.size()];
+  } else if (!stationary && in_) {
+    close();
+  }
+  last_time_s_ = s.time_s;
+  ++k_;
+}
+
+void SegmentFinder::finish() {
+  if (in_) close();
 }
 
 std::vector<StationarySegment> findStationarySegments(const std::vector<ImuSample>& samples,
                                                       const DetectorOptions& options, double min_duration_s,
                                                       std::vector<DetectorOutput>* flags) {
   StationaryDetector detector(options);
-  const std::size_t lookback =
-      static_cast<std::size_t>(options.kind == DetectorKind::Seed ? options.seed_range : options.window - 1);
-  std::vector<StationarySegment> out;
+  SegmentFinder finder(options, min_duration_s);
   if (flags) flags->resize(samples.size());
-  bool in = false;
-  StationarySegment cur;
-  std::size_t floor_index = 0;  // a segment never reaches back into the previous one
-  auto close = [&](std::size_t end) {
-    cur.end = end;
-    cur.t0_s = samples[cur.begin].time_s - samples[cur.begin].dt_s;
-    cur.t1_s = samples[end - 1].time_s;
-    if (cur.t1_s - cur.t0_s >= min_duration_s) out.push_back(cur);
-    floor_index = end;
-    in = false;
-  };
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const DetectorOutput o = detector.update(samples[k]);
     if (flags) (*flags)[k] = o;
-    if (o.stationary && !in) {
-      in = true;
-      cur.begin = std::max(floor_index, k >= lookback ? k - lookback : 0);
-    } else if (!o.stationary && in) {
-      close(k);
-    }
+    finder.add(samples[k], o.stationary);
   }
-  if (in) close(samples.size());
-  return out;
+  finder.finish();
+  return finder.segments();
+}
+
+std::vector<StationarySegment> findStationarySegments(const SamplePasses& passes, const DetectorOptions& options,
+                                                      double min_duration_s) {
+  StationaryDetector detector(options);
+  SegmentFinder finder(options, min_duration_s);
+  passes([&](const ImuSample& s) { return finder.add(s, detector.update(s).stationary), true; });
+  finder.finish();
+  return finder.segments();
 }
 
 }  // namespace sd
@@ -74,24 +122,17 @@ namespace sd {
 std::vector<StationarySegment> mergeSegments(const std::vector<ImuSample>& samples,
                                              const std::vector<StationarySegment>& segments, double max_gap_s,
                                              double max_net_rotation_rad) {
-  std::vector<StationarySegment> out;
-  for (const auto& seg : segments) {
-    if (!out.empty() && seg.t0_s - out.back().t1_s <= max_gap_s) {
-      StationarySegment& prev = out.back();
-      Eigen::Vector3d seg_angle = Eigen::Vector3d::Zero(), gap_angle = Eigen::Vector3d::Zero();
-      double seg_dt = 0.0, gap_dt = 0.0;
-      for (std::size_t k = prev.begin; k < prev.end; ++k) seg_angle += samples[k].dtheta_rad, seg_dt += samples[k].dt_s;
-      for (std::size_t k = prev.end; k < seg.begin; ++k) gap_angle += samples[k].dtheta_rad, gap_dt += samples[k].dt_s;
-      const Eigen::Vector3d mean_rate = seg_dt > 0 ? Eigen::Vector3d(seg_angle / seg_dt) : Eigen::Vector3d::Zero();
-      if ((gap_angle - mean_rate * gap_dt).norm() <= max_net_rotation_rad) {
-        prev.end = seg.end;
-        prev.t1_s = seg.t1_s;
-        continue;
-      }
-    }
-    out.push_back(seg);
-  }
-  return out;
+  return mergeSegments(passesOver(samples), segments, max_gap_s, max_net_rotation_rad);
+}
+
+std::vector<StationarySegment> mergeSegments(const SamplePasses& passes, const std::vector<StationarySegment>& segments,
+                                             double max_gap_s, double max_net_rotation_rad) {
+  if (segments.empty()) return {};
+  SegmentMerger merger(segments, max_gap_s, max_net_rotation_rad);
+  const std::size_t end = segments.back().end;
+  std::size_t k = 0;
+  passes([&](const ImuSample& s) { return merger.add(s), ++k < end; });
+  return merger.merged();
 }
 
 }  // namespace sd
