@@ -1,8 +1,10 @@
 // strapdown align: levelling and gyrocompassing on a stationary window, with the feasibility verdict
 // and the free-inertial error budget the captured biases imply.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <ostream>
 
 #include "app/cli/cmd_calib_common.hpp"
@@ -98,40 +100,59 @@ int runAlign(const std::vector<std::string>& argv, Io io) {
   std::optional<std::pair<double, double>> window;
   if (const auto w = args.value("window")) window = calib_cli::parseWindow("window", *w);
 
-  std::vector<ImuSample> samples;
-  if (const int rc = calib_cli::loadSamples("align", args, samples, io); rc >= 0) return rc;
+  // Pass 1 finds the window (and the quietest block for --auto); the window is then read again into
+  // sums (alignWindow's, AlignmentAccumulator): nothing is held whatever the window's length.
+  const bool automatic = args.flag("auto");
+  std::optional<calib_cli::TimeWindow> given;
+  if (window) given.emplace(window->first, window->second);
+  calib_cli::QuietestBlockPass quiet;
+  calib_cli::RecordingFile rec;
+  if (const int rc = rec.firstPass("align", args, io, [&](const ImuSample& s) {
+        if (given) given->add(s);
+        if (automatic) quiet.add(s);
+      });
+      rc >= 0)
+    return rc;
 
-  std::size_t begin = 0, end = samples.size();
+  std::size_t begin = 0, end = rec.count();
   std::string how = "whole recording";
   if (window) {
-    std::tie(begin, end) = indexRange(samples, window->first, window->second);
+    begin = given->begin();
+    end = given->end();
     how = "given";
     if (end < begin + 2) {
       io.err << "strapdown align: --window " << *args.value("window") << ": fewer than 2 samples inside ("
-             << args.positional()[0] << " covers " << samples.front().time_s - samples.front().dt_s << " - "
-             << samples.back().time_s << " s)\n";
+             << rec.input() << " covers " << rec.firstStart() << " - " << rec.lastTime() << " s)\n";
       return kExitInput;
     }
-  } else if (args.flag("auto")) {
-    const double dt = (samples.back().time_s - samples.front().time_s) / std::max<double>(1.0, static_cast<double>(samples.size() - 1));
+  } else if (automatic) {
+    const double dt = (rec.lastTime() - rec.firstTime()) / std::max<double>(1.0, static_cast<double>(rec.count() - 1));
     const long one_second = std::max(2L, std::lround(1.0 / std::max(dt, 1e-6)));
-    const DetectorOptions det = calib_cli::detectorOptions(args, samples, one_second, 5.0);
+    const DetectorOptions det = calib_cli::detectorOptions(args, rec, quiet, one_second, 5.0);
     AutoWindowOptions auto_opts;
     auto_opts.min_duration_s = args.number("min-duration", 60.0);
-    const auto seg = quietestWindow(samples, det, ao, auto_opts);
+    const auto seg = quietestWindow(rec.passes(), det, ao, auto_opts);
+    if (rec.failed(io)) return kExitInput;
     if (!seg) {
       io.err << "strapdown align: --auto: no stationary window of at least " << auto_opts.min_duration_s
-             << " s found in " << args.positional()[0] << "\n";
+             << " s found in " << rec.input() << "\n";
       return kExitInput;
     }
     begin = seg->begin;
     end = seg->end;
     how = "auto";
   }
-  const AlignmentResult r = alignWindow(samples, begin, end, ao);
+  AlignmentAccumulator sums(end - begin);
+  std::size_t k = 0;
+  rec.passes()([&](const ImuSample& s) {
+    if (k >= begin) sums.add(s);
+    return ++k < end;
+  });
+  if (rec.failed(io)) return kExitInput;
+  const AlignmentResult r = sums.result(ao);
   AlignmentResult out = r;
   if (!r.level_ok) out.euler = user;  // nothing measured: the user's attitude
-  const BiasCaptureResult cap = captureWindow(samples, begin, end, units::kStandardGravity_m_s2);
+  const BiasCaptureResult cap = sums.capture(units::kStandardGravity_m_s2);
   const double dt_mean = (r.t1_s - r.t0_s) / static_cast<double>(std::max<std::size_t>(r.samples, 1));
   ErrorBudgetInputs bi;
   bi.gyro_bias_rad_s = r.gyro_std_error_rad_s.norm() / std::sqrt(3.0);

@@ -6,7 +6,7 @@
 
 #include "app/cli/cmd_calib_common.hpp"
 #include "app/cli/output_check.hpp"
-#include "core/calib/allan.hpp"
+#include "core/calib/allan_stream.hpp"
 
 namespace sd::cli {
 
@@ -78,16 +78,26 @@ int runAllan(const std::vector<std::string>& argv, Io io) {
 
   if (const int rc = refuseUnsafeOutputs("allan", args.positional(), fileOutputs(args, {"output"}), io); rc >= 0)
     return rc;
-  std::vector<ImuSample> samples;
-  if (const int rc = calib_cli::loadSamples("allan", args, samples, io); rc >= 0) return rc;
+  // Two passes (allan_stream.hpp): the first is the recording's own, which reports what the reader
+  // found; nothing it computed counts when that pass failed.
+  calib_cli::RecordingFile rec;
+  int rc = -1;
+  bool first = true;
+  const SamplePasses passes = [&](const SampleVisit& visit) {
+    if (!first) return rec.passes()(visit);
+    first = false;
+    rc = rec.firstPass("allan", args, io, [&](const ImuSample& s) { visit(s); });
+  };
   std::string error;
-  const auto r = allanDeviation(samples, o, error);
+  const auto r = allanDeviation(passes, o, error);
+  if (rc >= 0) return rc;
+  if (rec.failed(io)) return kExitInput;
   if (!r) {
-    io.err << "strapdown allan: " << args.positional()[0] << ": " << error << '\n';
+    io.err << "strapdown allan: " << rec.input() << ": " << error << '\n';
     return kExitInput;
   }
   if (!r->warning.empty()) io.err << "strapdown allan: warning: " << r->warning << '\n';
-  if (!r->note.empty()) io.err << "strapdown allan: " << args.positional()[0] << ": " << r->note << '\n';
+  if (!r->note.empty()) io.err << "strapdown allan: " << rec.input() << ": " << r->note << '\n';
   if (const auto path = args.value("output")) {
     OutputFile out(*path, true);
     std::FILE* f = out.get();

@@ -1,5 +1,6 @@
 // strapdown calibrate: multi-position accelerometer calibration from a recording of static poses.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -57,14 +58,17 @@ int runCalibrate(const std::vector<std::string>& argv, Io io) {
   const double margin = args.number("margin", 0.5);
   if (!(min_pose > 0) || margin < 0) throw UsageError("--min-pose must be positive and --margin non-negative");
 
-  std::vector<ImuSample> samples;
-  if (const int rc = calib_cli::loadSamples("calibrate", args, samples, io, true); rc >= 0) return rc;
-  const double dt = (samples.back().time_s - samples.front().time_s) /
-                    std::max<double>(1.0, static_cast<double>(samples.size() - 1));
+  // Passes: the file (and the quietest block), the static poses, their means; nothing is held.
+  calib_cli::QuietestBlockPass quiet;
+  calib_cli::RecordingFile rec;
+  if (const int rc = rec.firstPass("calibrate", args, io, [&](const ImuSample& s) { quiet.add(s); }, true); rc >= 0)
+    return rc;
+  const double dt = (rec.lastTime() - rec.firstTime()) / std::max<double>(1.0, static_cast<double>(rec.count() - 1));
   const long half_second = std::max(2L, std::lround(0.5 / std::max(dt, 1e-6)));
-  const DetectorOptions det = calib_cli::detectorOptions(args, samples, half_second, 5.0);
+  const DetectorOptions det = calib_cli::detectorOptions(args, rec, quiet, half_second, 5.0);
   std::vector<StationarySegment> segs;
-  const auto poses = staticPoseMeans(samples, det, min_pose, margin, &segs);
+  const auto poses = staticPoseMeans(rec.passes(), det, min_pose, margin, &segs);
+  if (rec.failed(io)) return kExitInput;
   std::string error;
   const auto c = calibrateAccelerometers(poses, mo, error);
   if (!c) {

@@ -2,11 +2,15 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <exception>
+#include <optional>
 #include <ostream>
+#include <utility>
+#include <vector>
 
 #include "app/cli/cmd_calib_common.hpp"
 #include "app/cli/output_check.hpp"
+#include "core/io/output_file.hpp"
 #include "core/calib/bias_capture.hpp"
 #include "core/calib/start_rest.hpp"
 #include "core/pipeline/motion_profile.hpp"
@@ -49,8 +53,9 @@ examples:
 exit codes: 0 done, 1 unreadable input, no bias capture window or unwritable output, 2 usage error.
 )";
 
-// The profile's detector, the operator's explicit settings on top, thresholds from the declared rest.
-DetectorOptions detectOptions(const Args& args, const std::vector<ImuSample>& samples, std::string& rest_note) {
+// The profile's detector and the operator's explicit settings on top; the thresholds come later, from
+// the declared rest (RestSource).
+DetectorOptions detectBase(const Args& args) {
   MotionProfile profile = MotionProfile::Cart;
   if (const auto p = args.value("profile")) {
     const auto m = motionProfileFromString(*p);
@@ -94,44 +99,142 @@ DetectorOptions detectOptions(const Args& args, const std::vector<ImuSample>& sa
   if (!(o.min_hold_s >= 0.0)) throw UsageError("--hold: must not be negative");
   o.enter_factor = args.number("enter-factor", o.enter_factor);
   if (!(o.enter_factor > 0.0 && o.enter_factor <= 1.0)) throw UsageError("--enter-factor: expected (0, 1]");
-  if (o.kind == DetectorKind::Seed) {
-    rest_note = "none (the seed's absolute thresholds)";
-    return o;
+  return o;
+}
+
+// Where the thresholds come from, fed the first pass: --rest T0:T1 (its samples, used after the pass),
+// else the start rest (the first --rest-capture-s, checked as `process` checks it: only those samples
+// are kept, and detection starts as soon as it is known), else the quietest 10 s block (after the pass).
+class RestSource {
+ public:
+  RestSource(const Args& args, const DetectorOptions& base) : base_(base) {
+    if (base.kind == DetectorKind::Seed) return;
+    if (const auto r = args.value("rest")) {
+      rest_text_ = *r;
+      const auto [t0, t1] = calib_cli::parseWindow("rest", *r);
+      window_.emplace(t0, t1);
+      return;
+    }
+    ro_.max_s = args.number("rest-capture-s", 5.0);
+    if (!(ro_.max_s > 0.0)) throw UsageError("--rest-capture-s must be positive");
+    ro_.false_alarm = 1e-6;
   }
-  char buf[256];
-  if (const auto r = args.value("rest")) {
-    const auto [t0, t1] = calib_cli::parseWindow("rest", *r);
-    const auto [b, e] = indexRange(samples, t0, t1);
-    if (e < b + 2) throw UsageError("--rest: fewer than 2 samples in " + *r);
-    std::snprintf(buf, sizeof buf, "%.3f - %.3f s (--rest)", t0, t1);
-    rest_note = buf;
-    return optionsFromRest(std::vector<ImuSample>(samples.begin() + static_cast<std::ptrdiff_t>(b),
-                                                  samples.begin() + static_cast<std::ptrdiff_t>(e)),
-                           o);
+  // The thresholds as soon as they are known on the first pass (the seed's at once; the start rest's
+  // when it ends), with the samples held until then, to be detected first.
+  bool known() const { return known_; }
+  const DetectorOptions& options() const { return o_; }
+  std::vector<ImuSample> takeHeld() { return std::exchange(held_, {}); }
+
+  void add(const ImuSample& s) {
+    if (base_.kind == DetectorKind::Seed) {
+      rest_note_ = "none (the seed's absolute thresholds)";
+      o_ = base_, known_ = true;
+      return held_.push_back(s);
+    }
+    if (window_) {
+      if (window_->add(s)) held_.push_back(s);
+      return;
+    }
+    quiet_.add(s);
+    if (start_ended_) return;
+    if (!check_) check_.emplace(ro_, s.time_s - s.dt_s);
+    held_.push_back(s);
+    if (check_->add(s)) {
+      start_ended_ = true;
+      if (startStill()) fromStart();
+      else held_.clear();
+    }
   }
-  // The start rest, checked as `process` checks it.
-  StartRestOptions ro;
-  ro.max_s = args.number("rest-capture-s", 5.0);
-  if (!(ro.max_s > 0.0)) throw UsageError("--rest-capture-s must be positive");
-  ro.false_alarm = 1e-6;
-  const double t_start = samples.front().time_s - samples.front().dt_s;
-  StartRestCheck check(ro, t_start);
-  for (const auto& s : samples)
-    if (check.add(s)) break;
-  if (check.stillSeconds() >= ro.min_still_s && check.stillSamples() >= 2) {
-    std::snprintf(buf, sizeof buf, "%.3f - %.3f s (the start rest%s%s)", t_start, t_start + check.stillSeconds(),
-                  check.motion() ? ", cut at its first motion: " : "", check.motion() ? check.reason().c_str() : "");
-    rest_note = buf;
-    return optionsFromRest(std::vector<ImuSample>(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(check.stillSamples())), o);
+
+  // After the first pass: the thresholds (their note), from the whole file when not known yet.
+  void finish(calib_cli::RecordingFile& rec) {
+    if (known_) return;
+    char buf[256];
+    if (window_) {
+      if (held_.size() < 2) throw UsageError("--rest: fewer than 2 samples in " + rest_text_);
+      const auto [t0, t1] = calib_cli::parseWindow("rest", rest_text_);
+      std::snprintf(buf, sizeof buf, "%.3f - %.3f s (--rest)", t0, t1);
+      rest_note_ = buf;
+      o_ = optionsFromRest(held_, base_);
+      held_.clear();
+      return;
+    }
+    if (!start_ended_ && check_ && startStill()) {  // a recording shorter than the declared rest
+      fromStart();
+      return;
+    }
+    std::snprintf(buf, sizeof buf, "the quietest 10 s block: the start is not still (%s); give --rest T0:T1",
+                  !check_ || check_->reason().empty() ? "too short" : check_->reason().c_str());
+    rest_note_ = buf;
+    o_ = quiet_.options(rec, base_);
+    held_.clear();
   }
-  const double dt = samples.size() > 1 ? (samples.back().time_s - samples.front().time_s) /
-                                             static_cast<double>(samples.size() - 1)
-                                       : 0.01;
-  const auto block = static_cast<std::size_t>(std::max(2.0, std::round(10.0 / std::max(dt, 1e-6))));
-  std::snprintf(buf, sizeof buf, "the quietest 10 s block: the start is not still (%s); give --rest T0:T1",
-                check.reason().empty() ? "too short" : check.reason().c_str());
-  rest_note = buf;
-  return optionsFromQuietestBlock(samples, o, block);
+  const std::string& note() const { return rest_note_; }
+
+ private:
+  bool startStill() const { return check_->stillSeconds() >= ro_.min_still_s && check_->stillSamples() >= 2; }
+  void fromStart() {
+    const double t_start = held_.front().time_s - held_.front().dt_s;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%.3f - %.3f s (the start rest%s%s)", t_start, t_start + check_->stillSeconds(),
+                  check_->motion() ? ", cut at its first motion: " : "", check_->motion() ? check_->reason().c_str() : "");
+    rest_note_ = buf;
+    o_ = optionsFromRest(std::vector<ImuSample>(held_.begin(), held_.begin() + static_cast<std::ptrdiff_t>(check_->stillSamples())),
+                         base_);
+    known_ = true;
+  }
+
+  DetectorOptions base_, o_;
+  std::string rest_note_, rest_text_;
+  bool known_ = false, start_ended_ = false;
+  std::optional<calib_cli::TimeWindow> window_;
+  StartRestOptions ro_;
+  std::optional<StartRestCheck> check_;
+  std::vector<ImuSample> held_;
+  calib_cli::QuietestBlockPass quiet_;
+};
+
+// The detector, its segments, the per-sample CSV and the bias capture, one sample at a time.
+struct Detection {
+  Detection(const DetectorOptions& o, double min_seg, OutputFile* csv, std::optional<BiasCaptureOptions> capture,
+            double from_s)
+      : detector(o), finder(o, min_seg), out(csv), capture_from(from_s) {
+    if (capture) cap.emplace(*capture);
+    good = !out || (out->ok() && out->check(std::fputs("time_s,statistic,threshold,stationary\n", out->get()) >= 0));
+  }
+  void add(const ImuSample& s) {
+    const DetectorOutput d = detector.update(s);
+    finder.add(s, d.stationary);
+    if (out && good)
+      good = out->check(std::fprintf(out->get(), "%.6f,%.6g,%.6g,%d\n", s.time_s, d.statistic, d.threshold,
+                                     d.stationary ? 1 : 0) >= 0);
+    still += d.stationary ? 1 : 0;
+    if (cap && cap->state() != CaptureState::Done && cap->state() != CaptureState::Aborted &&
+        s.time_s - s.dt_s >= capture_from - 1e-9)
+      cap->update(s, d.stationary);
+  }
+
+  StationaryDetector detector;
+  SegmentFinder finder;
+  OutputFile* out;
+  bool good = true;
+  std::size_t still = 0;
+  std::optional<BiasCapture> cap;
+  double capture_from;
+};
+
+// --capture N|Ts.
+BiasCaptureOptions captureOptions(const std::string& c) {
+  BiasCaptureOptions co;
+  if (!c.empty() && c.back() == 's') {
+    co.duration_s = parseNumber(c.substr(0, c.size() - 1), "--capture");
+    if (!(co.duration_s > 0)) throw UsageError("--capture: duration must be positive");
+  } else {
+    const double n = parseNumber(c, "--capture");
+    if (!(n >= 2) || n != std::floor(n)) throw UsageError("--capture: expected a sample count >= 2 or seconds like 30s");
+    co.samples = static_cast<std::size_t>(n);
+  }
+  return co;
 }
 
 int runDetect(const std::vector<std::string>& argv, Io io) {
@@ -146,29 +249,64 @@ int runDetect(const std::vector<std::string>& argv, Io io) {
   }
   if (const int rc = refuseUnsafeOutputs("detect", args.positional(), fileOutputs(args, {"output"}), io); rc >= 0)
     return rc;
-  std::vector<ImuSample> samples;
-  if (const int rc = calib_cli::loadSamples("detect", args, samples, io); rc >= 0) return rc;
-  std::string rest_note;
-  const DetectorOptions o = detectOptions(args, samples, rest_note);
-  const double min_seg = args.number("min-segment", 1.0);
+  // Usage errors surface after the input's own errors, as when the file was read first: kept for then.
+  std::exception_ptr usage, usage_min_seg, usage_capture;
+  DetectorOptions base;
+  std::optional<RestSource> rest;
+  try {
+    base = detectBase(args);
+    rest.emplace(args, base);
+  } catch (const UsageError&) {
+    usage = std::current_exception();
+  }
+  double min_seg = 1.0;
+  try {
+    min_seg = args.number("min-segment", 1.0);
+  } catch (const UsageError&) {
+    usage_min_seg = std::current_exception();
+  }
+  std::optional<BiasCaptureOptions> capture;
+  double capture_from = -1e300;
+  try {
+    if (const auto c = args.value("capture")) capture = captureOptions(*c), capture_from = args.number("capture-from", -1e300);
+  } catch (const UsageError&) {
+    usage_capture = std::current_exception(), capture.reset();
+  }
 
-  std::vector<DetectorOutput> flags;
-  const auto segments = findStationarySegments(samples, o, min_seg, &flags);
-
-  if (const auto path = args.value("output")) {
-    OutputFile out(*path, true);
-    bool good = out.ok() && out.check(std::fputs("time_s,statistic,threshold,stationary\n", out.get()) >= 0);
-    for (std::size_t k = 0; good && k < samples.size(); ++k)
-      good = out.check(std::fprintf(out.get(), "%.6f,%.6g,%.6g,%d\n", samples[k].time_s, flags[k].statistic,
-                                    flags[k].threshold, flags[k].stationary ? 1 : 0) >= 0);
-    if (!good || !out.commit()) {
-      io.err << "strapdown detect: " << out.error() << '\n';
-      return kExitInput;
-    }
+  // One pass when the thresholds come from the start rest (or the seed's), two or three otherwise.
+  std::optional<OutputFile> out;
+  std::optional<Detection> det;
+  auto start = [&](const DetectorOptions& o) {
+    if (const auto path = args.value("output")) out.emplace(*path, true);
+    det.emplace(o, min_seg, out ? &*out : nullptr, capture, capture_from);
+  };
+  calib_cli::RecordingFile rec;
+  const int rc = rec.firstPass("detect", args, io, [&](const ImuSample& s) {
+    if (det) return det->add(s);
+    if (usage || usage_min_seg) return;
+    rest->add(s);
+    if (!rest->known()) return;
+    start(rest->options());
+    for (const auto& h : rest->takeHeld()) det->add(h);
+  });
+  if (rc >= 0) return rc;
+  if (usage) std::rethrow_exception(usage);
+  if (!det) {
+    rest->finish(rec);
+    if (usage_min_seg) std::rethrow_exception(usage_min_seg);
+    start(rest->options());
+    rec.passes()([&](const ImuSample& s) { return det->add(s), true; });
+  }
+  if (rec.failed(io)) return kExitInput;
+  const DetectorOptions& o = rest->options();
+  det->finder.finish();
+  const auto& segments = det->finder.segments();
+  if (out && (!det->good || !out->commit())) {
+    io.err << "strapdown detect: " << out->error() << '\n';
+    return kExitInput;
   }
   char buf[512];
-  std::size_t still = 0;
-  for (const auto& fl : flags) still += fl.stationary ? 1 : 0;
+  const std::size_t still = det->still;
   std::snprintf(buf, sizeof buf, "detector     %s, window %d samples\n", std::string(toString(o.kind)).c_str(),
                 o.kind == DetectorKind::Seed ? o.seed_range + 1 : o.window);
   io.out << buf;
@@ -194,33 +332,20 @@ int runDetect(const std::vector<std::string>& argv, Io io) {
                   o.seed_accel_thresh_m2_s4);
   }
   io.out << buf;
-  io.out << "rest         " << rest_note << '\n';
+  io.out << "rest         " << rest->note() << '\n';
   std::snprintf(buf, sizeof buf, "hysteresis   enter below %.3g x threshold, hold %.3g s\n", o.enter_factor, o.min_hold_s);
   io.out << buf;
   std::snprintf(buf, sizeof buf, "stationary   %zu of %zu samples (%.1f %%), %zu segments >= %.3g s\n", still,
-                samples.size(), 100.0 * static_cast<double>(still) / static_cast<double>(samples.size()),
+                rec.count(), 100.0 * static_cast<double>(still) / static_cast<double>(rec.count()),
                 segments.size(), min_seg);
   io.out << buf;
   for (const auto& s : segments) {
     std::snprintf(buf, sizeof buf, "segment      %.3f - %.3f s (%.3f s)\n", s.t0_s, s.t1_s, s.t1_s - s.t0_s);
     io.out << buf;
   }
-  if (const auto c = args.value("capture")) {
-    BiasCaptureOptions co;
-    if (!c->empty() && c->back() == 's') {
-      co.duration_s = parseNumber(c->substr(0, c->size() - 1), "--capture");
-      if (!(co.duration_s > 0)) throw UsageError("--capture: duration must be positive");
-    } else {
-      const double n = parseNumber(*c, "--capture");
-      if (!(n >= 2) || n != std::floor(n)) throw UsageError("--capture: expected a sample count >= 2 or seconds like 30s");
-      co.samples = static_cast<std::size_t>(n);
-    }
-    BiasCapture cap(co);
-    const double from = args.number("capture-from", -1e300);
-    for (std::size_t k = 0; k < samples.size() && cap.state() != CaptureState::Done &&
-                            cap.state() != CaptureState::Aborted;
-         ++k)
-      if (samples[k].time_s - samples[k].dt_s >= from - 1e-9) cap.update(samples[k], flags[k].stationary);
+  if (usage_capture) std::rethrow_exception(usage_capture);
+  if (det->cap) {
+    const BiasCapture& cap = *det->cap;
     if (cap.state() != CaptureState::Done) {
       io.err << "strapdown detect: capture: "
              << (cap.state() == CaptureState::Aborted ? cap.message()

@@ -145,31 +145,8 @@ std::optional<AllanResult> allanDeviation(const std::vector<ImuSample>& samples,
     for (const auto& smp : samples) off += std::abs(smp.dt_s - r.dt_median_s) > 0.05 * r.dt_median_s ? 1 : 0;
     r.uneven_fraction = static_cast<double>(off) / static_cast<double>(n);
   }
-  const bool uneven = r.uneven_fraction > 0.01;
-  if (uneven) {
-    char buf[400];
-    std::snprintf(buf, sizeof buf,
-                  "time stamps are uneven: intervals %.4g-%.4g s, %.1f %% of them more than 5 %% off the median %.4g s",
-                  r.dt_min_s, r.dt_max_s, 100.0 * r.uneven_fraction, r.dt_median_s);
-    if (!o.resample_uneven) {
-      error = std::string(buf) + "; the Allan deviation assumes equal intervals (resample to compute it anyway)";
-      return std::nullopt;
-    }
-    char more[200];
-    std::snprintf(more, sizeof more,
-                  "; angle and velocity were integrated over the true intervals and resampled onto a uniform "
-                  "%.6g s grid (linear interpolation) before the Allan deviation",
-                  r.sample_interval_s);
-    r.note = std::string(buf) + more;
-    r.resampled = true;
-  }
-  if (r.duration_s < o.warn_below_s) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "record is %.1f s, under %.0f s: long-tau terms (bias instability, rate random walk) are unreliable",
-                  r.duration_s, o.warn_below_s);
-    r.warning = buf;
-  }
+  if (!describeAllanIntervals(r, o, error)) return std::nullopt;
+  const bool uneven = r.resampled;
   // Cumulative sums with the mean increment removed (a linear trend: second differences ignore it; it
   // only keeps the numbers small).
   std::vector<Eigen::Matrix<double, 6, 1>> theta(n + 1, Eigen::Matrix<double, 6, 1>::Zero());
@@ -204,14 +181,7 @@ std::optional<AllanResult> allanDeviation(const std::vector<ImuSample>& samples,
       theta[j] = cum_prev + a * (cum - cum_prev) - mean_rate * (tj - t0);
     }
   }
-  const std::size_t m_max = std::max<std::size_t>(
-      1, std::min<std::size_t>(n / 2, static_cast<std::size_t>(o.max_tau_fraction * static_cast<double>(n))));
-  std::vector<std::size_t> ms;
-  for (double e = 0.0;; e += 1.0 / std::max(1, o.points_per_decade)) {
-    const auto m = static_cast<std::size_t>(std::llround(std::pow(10.0, e)));
-    if (m > m_max) break;
-    if (ms.empty() || m != ms.back()) ms.push_back(m);
-  }
+  const std::vector<std::size_t> ms = allanClusterSizes(n, o);
   const double tau0 = r.sample_interval_s;
   for (const std::size_t m : ms) {
     AllanPoint p;
@@ -223,8 +193,53 @@ std::optional<AllanResult> allanDeviation(const std::vector<ImuSample>& samples,
     p.adev = (acc / (2.0 * p.tau_s * p.tau_s * static_cast<double>(p.terms))).cwiseSqrt();
     r.points.push_back(p);
   }
-  for (int i = 0; i < 6; ++i) r.fit[static_cast<std::size_t>(i)] = fitAxis(r.points, i, o.fit_terms);
+  fitAllan(r, o);
   return r;
+}
+
+bool describeAllanIntervals(AllanResult& r, const AllanOptions& o, std::string& error) {
+  const bool uneven = r.uneven_fraction > 0.01;
+  if (uneven) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "time stamps are uneven: intervals %.4g-%.4g s, %.1f %% of them more than 5 %% off the median %.4g s",
+                  r.dt_min_s, r.dt_max_s, 100.0 * r.uneven_fraction, r.dt_median_s);
+    if (!o.resample_uneven) {
+      error = std::string(buf) + "; the Allan deviation assumes equal intervals (resample to compute it anyway)";
+      return false;
+    }
+    char more[200];
+    std::snprintf(more, sizeof more,
+                  "; angle and velocity were integrated over the true intervals and resampled onto a uniform "
+                  "%.6g s grid (linear interpolation) before the Allan deviation",
+                  r.sample_interval_s);
+    r.note = std::string(buf) + more;
+    r.resampled = true;
+  }
+  if (r.duration_s < o.warn_below_s) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "record is %.1f s, under %.0f s: long-tau terms (bias instability, rate random walk) are unreliable",
+                  r.duration_s, o.warn_below_s);
+    r.warning = buf;
+  }
+  return true;
+}
+
+std::vector<std::size_t> allanClusterSizes(std::size_t n, const AllanOptions& o) {
+  const std::size_t m_max = std::max<std::size_t>(
+      1, std::min<std::size_t>(n / 2, static_cast<std::size_t>(o.max_tau_fraction * static_cast<double>(n))));
+  std::vector<std::size_t> ms;
+  for (double e = 0.0;; e += 1.0 / std::max(1, o.points_per_decade)) {
+    const auto m = static_cast<std::size_t>(std::llround(std::pow(10.0, e)));
+    if (m > m_max) break;
+    if (ms.empty() || m != ms.back()) ms.push_back(m);
+  }
+  return ms;
+}
+
+void fitAllan(AllanResult& r, const AllanOptions& o) {
+  for (int i = 0; i < 6; ++i) r.fit[static_cast<std::size_t>(i)] = fitAxis(r.points, i, o.fit_terms);
 }
 
 double allanLogLogSlope(const std::vector<AllanPoint>& points, int axis, double tau_lo, double tau_hi) {

@@ -76,6 +76,15 @@ struct AllanResult {
 std::optional<AllanResult> allanDeviation(const std::vector<ImuSample>& samples, const AllanOptions& options,
                                           std::string& error);
 
+// The pieces allanDeviation and its streamed form (allan_stream.hpp) share. Given r's interval
+// figures (duration, mean, min, max, median, uneven fraction): sets r.resampled, r.note and r.warning,
+// or returns false with `error` when uneven intervals are refused.
+bool describeAllanIntervals(AllanResult& r, const AllanOptions& options, std::string& error);
+// The cluster sizes m: points_per_decade a decade from 1 to min(n/2, max_tau_fraction n).
+std::vector<std::size_t> allanClusterSizes(std::size_t n, const AllanOptions& options);
+// Fits the noise model to r.points, per axis.
+void fitAllan(AllanResult& r, const AllanOptions& options);
+
 // Least-squares slope of log sigma against log tau for one axis over [tau_lo, tau_hi].
 double allanLogLogSlope(const std::vector<AllanPoint>& points, int axis, double tau_lo, double tau_hi);
 

@@ -1,6 +1,7 @@
 list(APPEND STRAPDOWN_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/alignment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/allan.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/allan_stream.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bias_capture.cpp
   ${CMAKE_CURRENT_LIST_DIR}/chi_square.cpp
   ${CMAKE_CURRENT_LIST_DIR}/error_budget.cpp
