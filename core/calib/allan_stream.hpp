@@ -6,9 +6,10 @@
 //    the same order as allanDeviation: the same bits;
 //  - larger m (only on records longer than 4 exact_m_max samples): m is rounded to a multiple of a
 //    stride b <= exact_m_max / 1024 (tau moves by < 0.05 %) and the sum runs over every b-th k, from
-//    theta kept at every b-th sample (48 B / b a sample). Neighbouring terms at m >> b are nearly the
-//    same number, so skipping them loses no information: the estimate changes by far less than its
-//    own scatter (relative sd ~ sqrt(m / n) >= 0.5 there). `terms` stays n + 1 - 2m (the EDF).
+//    theta kept at every b-th sample (48 B / b a sample). Neighbouring terms at m >> b differ by a
+//    few increments out of 2m, so the strided sum moves by about b / sqrt(n m) relative, against the
+//    estimate's own scatter of sqrt(m / n) (> 0.2 there): 1e-4 of it (tests/calib/
+//    test_allan_stream.cpp). `terms` stays n + 1 - 2m, the overlapping estimator's EDF.
 // With the default ring (2^20 theta, 48 MB) this is exact up to m = 522,240 (42 min at 207 Hz) and a
 // 10 M-sample (about 1.5 GB of text) record holds under 60 MB. The intervals' median counts distinct
 // values (a handful on a real clock); past 65,536 distinct values it keeps every interval (8 B each).
