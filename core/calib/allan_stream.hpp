@@ -7,9 +7,9 @@
 //  - larger m (only on records longer than 4 exact_m_max samples): m is rounded to a multiple of a
 //    stride b <= exact_m_max / 1024 (tau moves by < 0.05 %) and the sum runs over every b-th k, from
 //    theta kept at every b-th sample (48 B / b a sample). Neighbouring terms at m >> b differ by a
-//    few increments out of 2m, so the strided sum moves by about sqrt(b / (n m)) relative (1e-5 at
-//    b = 512, m = 5e5, n = 6e6), against the estimate's own scatter of sqrt(m / n) (> 0.2 there);
-//    tests/calib/test_allan_stream.cpp bounds it. `terms` stays n + 1 - 2m, the estimator's EDF.
+//    few increments out of 2m. On a 6.4 M-sample record (b = 512) the five strided points moved by at
+//    most 0.032 % (tau by 0.016 %), against the estimate's own scatter there of sqrt(m / n) = 30-50 %
+//    (docs/validation.md); tests/calib/test_allan_stream.cpp bounds it. `terms` stays n + 1 - 2m.
 // With the default ring (2^20 theta, 48 MB) this is exact up to m = 522,240 (42 min at 207 Hz) and a
 // 10 M-sample (about 1.5 GB of text) record holds under 60 MB. The intervals' median counts distinct
 // values (a handful on a real clock); past 65,536 distinct values it keeps every interval (8 B each).
