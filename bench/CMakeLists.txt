@@ -30,3 +30,8 @@ if(TARGET strapdown_bench_session)
   target_compile_definitions(strapdown_bench_session PRIVATE STRAPDOWN_CLI_PATH="$<TARGET_FILE:strapdown>")
   add_dependencies(strapdown_bench_session strapdown)
 endif()
+# bench_memory runs the real `strapdown` binary and reads the children's peak RSS.
+if(TARGET strapdown_bench_memory)
+  target_compile_definitions(strapdown_bench_memory PRIVATE STRAPDOWN_CLI_PATH="$<TARGET_FILE:strapdown>")
+  add_dependencies(strapdown_bench_memory strapdown)
+endif()
