@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -15,6 +16,7 @@
 #include "app/cli/input_options.hpp"
 #include "core/calib/sample_passes.hpp"
 #include "core/calib/stationary_search.hpp"
+#include "core/io/input_spool.hpp"
 #include "core/io/reader_factory.hpp"
 #include "core/nav/axes_map.hpp"
 #include "core/nav/units.hpp"
@@ -63,7 +65,13 @@ class RecordingFile {
     if (standard_g_unit) options_.g_m_s2 = units::kStandardGravity_m_s2;
     axes_ = axesFrom(args);
     std::string error;
-    auto reader = openReader(input_, options_, error);
+    // A pipe can be read once: it is copied to an unlinked temporary file (as openReader would) that
+    // every pass reads, under the input's name.
+    if (!spoolInput(input_, spool_, error)) {
+      io.err << "strapdown " << cmd << ": " << error << '\n';
+      return kExitInput;
+    }
+    auto reader = open(error);
     if (!reader) {
       io.err << "strapdown " << cmd << ": " << error << '\n';
       return error.rfind("unknown format", 0) == 0 ? kExitUsage : kExitInput;
@@ -89,7 +97,7 @@ class RecordingFile {
   SamplePasses passes() {
     return [this](const SampleVisit& visit) {
       std::string error;
-      auto reader = openReader(input_, options_, error);
+      auto reader = open(error);
       if (!reader) {
         failed_ = true;
         return;
@@ -122,6 +130,15 @@ class RecordingFile {
   }
 
  private:
+  std::unique_ptr<SampleReader> open(std::string& error) const {
+    if (!spool_.spooled()) return openReader(input_, options_, error);
+    auto reader = openReader(spool_.read_path, options_, error);
+    for (auto at = error.find(spool_.read_path); at != std::string::npos;
+         at = error.find(spool_.read_path, at + input_.size()))
+      error.replace(at, spool_.read_path.size(), input_);
+    if (reader) reader->adoptSpool(spool_.keep_alive, input_);
+    return reader;
+  }
   void prepare(ImuSample& s) const {
     if (!s.has(sample_flags::kHasRates)) incrementToRate(s);
     s.flags |= sample_flags::kHasRates;
@@ -131,6 +148,7 @@ class RecordingFile {
   std::string cmd_, input_;
   ReaderOptions options_;
   std::optional<Eigen::Matrix3d> axes_;
+  InputSpool spool_;
   std::size_t count_ = 0;
   double first_start_s_ = 0.0, first_time_s_ = 0.0, last_time_s_ = 0.0;
   bool failed_ = false;

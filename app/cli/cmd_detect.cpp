@@ -149,6 +149,10 @@ class RestSource {
   // After the first pass: the thresholds (their note), from the whole file when not known yet.
   void finish(calib_cli::RecordingFile& rec) {
     if (known_) return;
+    if (base_.kind == DetectorKind::Seed) {  // not fed (a usage error is pending)
+      o_ = base_, known_ = true;
+      return;
+    }
     char buf[256];
     if (window_) {
       if (held_.size() < 2) throw UsageError("--rest: fewer than 2 samples in " + rest_text_);

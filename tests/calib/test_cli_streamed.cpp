@@ -3,9 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/cli/commands.hpp"
@@ -206,5 +211,45 @@ TEST(CliStreamed, AllanCurveEqualsTheInMemoryCurve) {
     int len = std::snprintf(buf, sizeof buf, "%.9g,%zu,%zu", p.tau_s, p.m, p.terms);
     for (int i = 0; i < 6; ++i) len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), ",%.9g", p.adev(i));
     EXPECT_EQ(rows[k + 1], buf);
+  }
+}
+
+// A FIFO can be read once: its copy is what every pass reads, and messages name the FIFO.
+TEST(CliStreamed, AFifoIsReadInPassesToo) {
+  const auto path = simulated("fifo_src", {"--scenario", "static", "--duration", "120", "--seed", "6"});
+  std::string text = test::readFile(path);
+  text += "0.5 1 2 3\n";  // one bad row at the end (time goes backwards, too few columns): a message
+  const auto file = test::writeFile("fifo_copy.txt", text);
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"align", "@", "--init-lla", kLla}, std::vector<std::string>{"allan", "@"},
+        std::vector<std::string>{"detect", "@", "--rest-capture-s", "0.5"}}) {
+    auto with = [&](const std::string& input) {
+      auto a = args;
+      a[1] = input;
+      return a;
+    };
+    const auto fifo = test::scratchPath("calib_fifo");
+    ::unlink(fifo.c_str());
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    std::thread writer([&] {
+      const int fd = ::open(fifo.c_str(), O_WRONLY);
+      for (std::size_t done = 0; fd >= 0 && done < text.size();) {
+        const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
+        if (w <= 0) break;
+        done += static_cast<std::size_t>(w);
+      }
+      if (fd >= 0) ::close(fd);
+    });
+    const auto piped = runCli(with(fifo));
+    writer.join();
+    const auto direct = runCli(with(file));
+    ASSERT_EQ(direct.code, 0) << direct.err;
+    EXPECT_EQ(piped.code, 0) << piped.err;
+    EXPECT_EQ(piped.out, direct.out) << args[0];
+    std::string err = direct.err;
+    for (auto at = err.find(file); at != std::string::npos; at = err.find(file, at + fifo.size()))
+      err.replace(at, file.size(), fifo);
+    EXPECT_NE(err.find(fifo + ":"), std::string::npos) << err;
+    EXPECT_EQ(piped.err, err) << args[0];
   }
 }
