@@ -84,7 +84,10 @@ int runAllan(const std::vector<std::string>& argv, Io io) {
   int rc = -1;
   bool first = true;
   const SamplePasses passes = [&](const SampleVisit& visit) {
-    if (!first) return rec.passes()(visit);
+    if (!first) {
+      if (rc < 0) rec.passes()(visit);  // nothing to compute after a failed first pass
+      return;
+    }
     first = false;
     rc = rec.firstPass("allan", args, io, [&](const ImuSample& s) { visit(s); });
   };
