@@ -111,6 +111,14 @@ void ErrorStateFilter::setBiases(const Eigen::Vector3d& gyro_rad_s, const Eigen:
   accel_bias_ = accel_m_s2;
 }
 
+void ErrorStateFilter::setGyroBiasSigma(const Eigen::Vector3d& sigma_rad_s) {
+  P_.middleRows<3>(kGyroBias).setZero();
+  P_.middleCols<3>(kGyroBias).setZero();
+  P_.block<3, 3>(kGyroBias, kGyroBias) = sigma_rad_s.cwiseAbs2().asDiagonal();
+  P_xm_.middleRows<3>(kGyroBias).setZero();
+  record_.P_post = P_;
+}
+
 void ErrorStateFilter::setNoise(const ImuNoise& noise) {
   if (noise.gyro_scale_misalignment != noise_.gyro_scale_misalignment) {
     resetScalePrior(P_, noise.gyro_scale_misalignment);

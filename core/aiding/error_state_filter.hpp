@@ -141,6 +141,8 @@ class ErrorStateFilter {
   const Eigen::Vector3d& accelBias_m_s2() const { return accel_bias_; }
   const Eigen::Matrix3d& gyroScale() const { return gyro_scale_; }
   void setBiases(const Eigen::Vector3d& gyro_rad_s, const Eigen::Vector3d& accel_m_s2);
+  // The gyro bias error's 1-sigma per axis once a rest has measured the bias (its correlations cleared).
+  void setGyroBiasSigma(const Eigen::Vector3d& sigma_rad_s);
   // New noise figures (e.g. from the start-of-run rest); resets the dK prior when its sigma changed.
   void setNoise(const ImuNoise& noise);
   const ImuNoise& noise() const { return noise_; }

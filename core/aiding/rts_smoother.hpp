@@ -44,6 +44,10 @@ class RtsSmoother {
     if (!records_.empty()) starts_.push_back(records_.size());
     records_.push_back(r);
   }
+  // The start epoch's covariance changed before any step (a start rest measured a sensor error).
+  void setStartCovariance(const ErrorCovariance& P) {
+    if (records_.size() == 1) records_.front().P_post = P;
+  }
   std::size_t epochs() const { return records_.size(); }
   // Outputs the records cover (the sum of their sample counts).
   std::size_t outputs() const { return outputs_; }

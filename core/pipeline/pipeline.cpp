@@ -155,6 +155,15 @@ void Pipeline::finishRest() {
     }
     const Eigen::Vector3d w_ie_n = earthRateNed(std::sin(options_.initial.lat_rad), std::cos(options_.initial.lat_rad));
     const Eigen::Vector3d bias = sum_dth / sum_dt - strapdown_.state().C_n_b.transpose() * w_ie_n;
+    // The rest has measured the bias to its mean's standard error (per-sample scatter / sqrt(N)); the
+    // filter is told so. Left at the 1 deg/s prior, the ZUPTs took the swing's unmodelled errors (scale,
+    // g-sensitivity) for bias: on x-io's long walk the estimate moved by 0.3-0.5 deg/s, while the raw
+    // end rest shows the bias unchanged to 0.02 deg/s, and heading ran off with it (docs/validation.md).
+    Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero();
+    for (const auto& s : rest_) sum_sq += (s.dtheta_rad / s.dt_s - sum_dth / sum_dt).cwiseAbs2();
+    const double n = static_cast<double>(rest_.size());
+    filter_.setGyroBiasSigma((sum_sq / ((n - 1.0) * n)).cwiseSqrt());
+    if (smoother_) smoother_->setStartCovariance(filter_.covariance());
     options_.gyro_bias_rad_s += bias;
     for (auto& s : rest_) s.dtheta_rad -= bias * s.dt_s;
     out_.gyro_bias_rad_s = options_.gyro_bias_rad_s;
