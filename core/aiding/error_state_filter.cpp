@@ -119,6 +119,24 @@ void ErrorStateFilter::setGyroBiasSigma(const Eigen::Vector3d& sigma_rad_s) {
   record_.P_post = P_;
 }
 
+void ErrorStateFilter::levelledTiltPrior(const Eigen::Matrix3d& C_n_b, double gravity_m_s2, double sigma_rad) {
+  // Still and level: 0 = -[g_n x] phi + C_n_b dba in north and east, i.e. g phi_y = -(C dba)_N and
+  // g phi_x = (C dba)_E.
+  Eigen::Matrix<double, 2, 3> a = Eigen::Matrix<double, 2, 3>::Zero();
+  a(0, 1) = 1.0 / gravity_m_s2;
+  a(1, 0) = -1.0 / gravity_m_s2;
+  const Eigen::Matrix<double, 2, 3> m = a * C_n_b;
+  P_.middleRows<2>(kAtt).setZero();
+  P_.middleCols<2>(kAtt).setZero();
+  const Eigen::Matrix<double, 2, es::kStates> cross = m * P_.middleRows<3>(kAccelBias);
+  P_.middleRows<2>(kAtt) = cross;
+  P_.middleCols<2>(kAtt) = cross.transpose();
+  P_.block<2, 2>(kAtt, kAtt) = m * P_.block<3, 3>(kAccelBias, kAccelBias) * m.transpose() +
+                               sigma_rad * sigma_rad * Eigen::Matrix2d::Identity();
+  P_xm_.middleRows<2>(kAtt).setZero();
+  record_.P_post = P_;
+}
+
 void ErrorStateFilter::setNoise(const ImuNoise& noise) {
   if (noise.gyro_scale_misalignment != noise_.gyro_scale_misalignment) {
     resetScalePrior(P_, noise.gyro_scale_misalignment);

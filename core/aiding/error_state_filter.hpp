@@ -143,6 +143,10 @@ class ErrorStateFilter {
   void setBiases(const Eigen::Vector3d& gyro_rad_s, const Eigen::Vector3d& accel_m_s2);
   // The gyro bias error's 1-sigma per axis once a rest has measured the bias (its correlations cleared).
   void setGyroBiasSigma(const Eigen::Vector3d& sigma_rad_s);
+  // After levelling from a rest: the tilt took up the horizontal accelerometer bias (the rest's mean
+  // specific force is vertical by construction), so the tilt error is the bias error seen through
+  // gravity, phi_h = A C_n_b dba, plus the levelling's own noise `sigma_rad`. Rewrites the tilt rows.
+  void levelledTiltPrior(const Eigen::Matrix3d& C_n_b, double gravity_m_s2, double sigma_rad);
   // New noise figures (e.g. from the start-of-run rest); resets the dK prior when its sigma changed.
   void setNoise(const ImuNoise& noise);
   const ImuNoise& noise() const { return noise_; }

@@ -125,6 +125,19 @@ void Pipeline::levelFromRest() {
   strapdown_.setState(start);
   out_.nav = strapdown_.state();
   initial_out_.nav = out_.nav;
+  if (a.level_ok && options_.aiding != AidingMode::None && !options_.aiding_options.estimate_mount) {
+    // The levelled tilt is as good as the accelerometer bias: tell the filter so (its noise part is
+    // the mean's standard error). Without it the first turns split a tilt/bias error by their priors;
+    // x-io's long walk climbed 0.21 m, 0.05 m with it (docs/validation.md). An estimated mount keeps
+    // initMountPrior's tilt prior (the mount's pitch error as the IMU's): rewriting it cost the mount
+    // proof 0.14 m of median vertical error.
+    Eigen::Vector3d sq = Eigen::Vector3d::Zero();
+    for (const auto& s : rest_) sq += (s.dvel_m_s / s.dt_s - r.mean_f_b_m_s2).cwiseAbs2();
+    const double n = static_cast<double>(rest_.size());
+    const double g = r.mean_f_b_m_s2.norm();
+    filter_.levelledTiltPrior(start.C_n_b, g, std::sqrt(sq.sum() / 3.0 / ((n - 1.0) * n)) / g);
+    if (smoother_) smoother_->setStartCovariance(filter_.covariance());
+  }
 }
 
 void Pipeline::finishRest() {
