@@ -143,3 +143,35 @@ std::string gravityAxesAdvice(const Eigen::Vector3d& f) {
 }
 
 }  // namespace sd
+
+namespace sd {
+
+Eigen::Vector3d restMeanRateError(const std::vector<ImuSample>& rest, double block_s) {
+  const std::size_t n = rest.size();
+  if (n < 2) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& s : rest) mean += sampleRates(s).head<3>();
+  mean /= static_cast<double>(n);
+  Eigen::Vector3d ss = Eigen::Vector3d::Zero();
+  for (const auto& s : rest) ss += (sampleRates(s).head<3>() - mean).cwiseAbs2();
+  const Eigen::Vector3d white = (ss / (static_cast<double>(n - 1) * static_cast<double>(n))).cwiseSqrt();
+  // Consecutive blocks of about block_s (by sample count at the rest's mean interval).
+  const double span_s = rest.back().time_s - (rest.front().time_s - rest.front().dt_s);
+  const std::size_t per = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(block_s * static_cast<double>(n) / span_s)));
+  const std::size_t blocks = n / per;
+  if (blocks < 2) return white;
+  std::vector<Eigen::Vector3d> means(blocks, Eigen::Vector3d::Zero());
+  for (std::size_t b = 0; b < blocks; ++b) {
+    for (std::size_t i = b * per; i < (b + 1) * per; ++i) means[b] += sampleRates(rest[i]).head<3>();
+    means[b] /= static_cast<double>(per);
+  }
+  Eigen::Vector3d bm = Eigen::Vector3d::Zero();
+  for (const auto& m : means) bm += m;
+  bm /= static_cast<double>(blocks);
+  Eigen::Vector3d bss = Eigen::Vector3d::Zero();
+  for (const auto& m : means) bss += (m - bm).cwiseAbs2();
+  const double nb = static_cast<double>(blocks);
+  return white.cwiseMax((bss / ((nb - 1.0) * nb)).cwiseSqrt());
+}
+
+}  // namespace sd

@@ -82,4 +82,10 @@ class StartRestCheck {
 // as forward-right-down (e.g. x,-y,-z for a z-up sensor).
 std::string gravityAxesAdvice(const Eigen::Vector3d& mean_f_body_m_s2);
 
+// Standard error of a rest's mean angular rate per axis [rad/s]: the larger of the white-noise figure
+// (scatter / sqrt(N)) and the scatter of `block_s` block means over sqrt(blocks). A person standing
+// still sways at ~1 Hz, which white-noise statistics do not see: in x-io's walks the two halves of the
+// first 5 s differ by up to 0.074 deg/s, 17x the white figure; 0.5 s blocks give 4-10x it.
+Eigen::Vector3d restMeanRateError(const std::vector<ImuSample>& rest, double block_s = 0.5);
+
 }  // namespace sd

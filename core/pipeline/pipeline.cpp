@@ -125,12 +125,11 @@ void Pipeline::levelFromRest() {
   strapdown_.setState(start);
   out_.nav = strapdown_.state();
   initial_out_.nav = out_.nav;
-  if (a.level_ok && options_.aiding != AidingMode::None && !options_.aiding_options.estimate_mount) {
+  if (a.level_ok && options_.aiding != AidingMode::None) {
     // The levelled tilt is as good as the accelerometer bias: tell the filter so (its noise part is
     // the mean's standard error). Without it the first turns split a tilt/bias error by their priors;
-    // x-io's long walk climbed 0.21 m, 0.05 m with it (docs/validation.md). An estimated mount keeps
-    // initMountPrior's tilt prior (the mount's pitch error as the IMU's): rewriting it cost the mount
-    // proof 0.14 m of median vertical error.
+    // x-io's long walk climbed 0.21 m, 0.05 m with it (docs/validation.md). With the mount estimated
+    // the IMU's tilt is still what levelling measured: the mount's pitch prior stays with the mount.
     Eigen::Vector3d sq = Eigen::Vector3d::Zero();
     for (const auto& s : rest_) sq += (s.dvel_m_s / s.dt_s - r.mean_f_b_m_s2).cwiseAbs2();
     const double n = static_cast<double>(rest_.size());
@@ -168,14 +167,12 @@ void Pipeline::finishRest() {
     }
     const Eigen::Vector3d w_ie_n = earthRateNed(std::sin(options_.initial.lat_rad), std::cos(options_.initial.lat_rad));
     const Eigen::Vector3d bias = sum_dth / sum_dt - strapdown_.state().C_n_b.transpose() * w_ie_n;
-    // The rest has measured the bias to its mean's standard error (per-sample scatter / sqrt(N)); the
-    // filter is told so. Left at the 1 deg/s prior, the ZUPTs took the swing's unmodelled errors (scale,
-    // g-sensitivity) for bias: on x-io's long walk the estimate moved by 0.3-0.5 deg/s, while the raw
-    // end rest shows the bias unchanged to 0.02 deg/s, and heading ran off with it (docs/validation.md).
-    Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero();
-    for (const auto& s : rest_) sum_sq += (s.dtheta_rad / s.dt_s - sum_dth / sum_dt).cwiseAbs2();
-    const double n = static_cast<double>(rest_.size());
-    filter_.setGyroBiasSigma((sum_sq / ((n - 1.0) * n)).cwiseSqrt());
+    // The rest has measured the bias to its mean's standard error (restMeanRateError: a standing
+    // person's sway included); the filter is told so. Left at the 1 deg/s prior, the ZUPTs took the
+    // swing's unmodelled errors (scale, g-sensitivity) for bias: on x-io's long walk the estimate moved
+    // by 0.3-0.5 deg/s, while the raw end rest shows the bias unchanged to 0.02 deg/s, and heading ran
+    // off with it (docs/validation.md).
+    filter_.setGyroBiasSigma(restMeanRateError(rest_));
     if (smoother_) smoother_->setStartCovariance(filter_.covariance());
     options_.gyro_bias_rad_s += bias;
     for (auto& s : rest_) s.dtheta_rad -= bias * s.dt_s;
