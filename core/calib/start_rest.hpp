@@ -85,7 +85,8 @@ std::string gravityAxesAdvice(const Eigen::Vector3d& mean_f_body_m_s2);
 // Standard error of a rest's mean angular rate per axis [rad/s]: the larger of the white-noise figure
 // (scatter / sqrt(N)) and the scatter of `block_s` block means over sqrt(blocks). A person standing
 // still sways at ~1 Hz, which white-noise statistics do not see: in x-io's walks the two halves of the
-// first 5 s differ by up to 0.074 deg/s, 17x the white figure; 0.5 s blocks give 4-10x it.
+// first 5 s differ by up to 0.074 deg/s, 17x the white figure; 0.5 s blocks give 4-10x it. Sway
+// correlated over ~0.2 s (0.5 s) is still read 25 % (45 %) low: ten block means are few and correlated.
 Eigen::Vector3d restMeanRateError(const std::vector<ImuSample>& rest, double block_s = 0.5);
 
 }  // namespace sd

@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/nav/rotation.hpp"
 #include "tests/aiding/zupt_harness.hpp"
 
 using namespace sd;
@@ -140,3 +141,30 @@ TEST(ErrorStateFilter, PositionUncertaintyTakesHeadingThroughExactly) {
   EXPECT_NEAR(small.sigma_ned_m.x(), std::sqrt(0.04 + 1e-8 * 36.0), 1e-9);
   EXPECT_NEAR(small.cov_ne_m2, 0.01 - 1e-8 * 48.0, 1e-9);
 }
+
+// Levelling makes the rest's mean specific force vertical, so the tilt took up the horizontal
+// accelerometer bias: after levelledTiltPrior a still, level unit's horizontal velocity error rate
+// -[g x] phi + C_n_b dba has only the levelling noise left, and the tilt sigma is the bias's through g.
+TEST(ErrorStateFilter, LevelledTiltPriorIsTheAccelBiasSeenThroughGravity) {
+  const InitialUncertainty init;
+  ErrorStateFilter f(AidingOptions{}, ImuNoise{}, init, Geodetic{0.9, -0.05, 0.0}, 0.0);
+  const Eigen::Matrix3d c_n_b = dcmFromEuler(EulerAngles{0.28, -0.51, 0.7});
+  const double g = 9.81, level_sigma = 1e-4;
+  f.levelledTiltPrior(c_n_b, g, level_sigma);
+  const ErrorCovariance& p = f.covariance();
+  ErrorRow h_n = ErrorRow::Zero(), h_e = ErrorRow::Zero();
+  const Eigen::Matrix3d g_cross = skew(Eigen::Vector3d(0.0, 0.0, g));
+  h_n.segment<3>(es::kAtt) = -g_cross.row(0);
+  h_n.segment<3>(es::kAccelBias) = c_n_b.row(0);
+  h_e.segment<3>(es::kAtt) = -g_cross.row(1);
+  h_e.segment<3>(es::kAccelBias) = c_n_b.row(1);
+  const double noise = g * level_sigma;
+  EXPECT_NEAR(std::sqrt(h_n.dot(p * h_n.transpose())), noise, 1e-9);
+  EXPECT_NEAR(std::sqrt(h_e.dot(p * h_e.transpose())), noise, 1e-9);
+  const double tilt = std::hypot(init.accel_bias_m_s2 / g, level_sigma);
+  EXPECT_NEAR(std::sqrt(p(es::kAtt, es::kAtt)), tilt, 1e-12);
+  EXPECT_NEAR(std::sqrt(p(es::kAtt + 1, es::kAtt + 1)), tilt, 1e-12);
+  EXPECT_NEAR(std::sqrt(p(es::kAtt + 2, es::kAtt + 2)), init.yaw_rad, 1e-15);  // heading untouched
+  EXPECT_GE(Eigen::SelfAdjointEigenSolver<ErrorCovariance>(p).eigenvalues().minCoeff(), -1e-15);
+}
+

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "core/calib/start_rest.hpp"
@@ -107,6 +109,59 @@ TEST(StartRest, GravityAdviceNamesTheAxesThatReadItAsFrd) {
     const Eigen::Vector3d fb = *c * f;
     EXPECT_LT(fb.z(), -0.95 * f.norm()) << spec;
   }
+}
+
+
+// The bias the rest measures is only as good as its mean: with a standing person's low-frequency sway
+// (Gauss-Markov, 0.2 s correlation, as large as the white noise) the white-noise figure is 4x
+// optimistic; the block-mean figure reads the spread of the mean over many rests to within 25 %.
+TEST(StartRest, MeanRateErrorSeesLowFrequencySway) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double dt = 0.01, sigma = 0.005, tau = 0.2, a = std::exp(-dt / tau);
+  auto rest = [&](bool sway) {
+    std::vector<ImuSample> v;
+    double m = sigma * n(rng);
+    for (int k = 1; k <= 500; ++k) {  // 5 s
+      ImuSample s;
+      s.time_s = k * dt;
+      s.dt_s = dt;
+      m = a * m + std::sqrt(1.0 - a * a) * sigma * n(rng);
+      s.gyro_rad_s = {sigma * n(rng) + (sway ? m : 0.0), sigma * n(rng), sigma * n(rng)};
+      s.accel_m_s2 = {0.0, 0.0, -9.81};
+      rateToIncrement(s);
+      v.push_back(s);
+    }
+    return v;
+  };
+  // White noise alone: between the white figure sigma / sqrt(N) and the chi2(9) 99.9 % quantile of
+  // the ten block means' scatter above it (sqrt(27.88 / 9) = 1.76).
+  const double white = sigma / std::sqrt(500.0);
+  const Eigen::Vector3d e_white = restMeanRateError(rest(false));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GT(e_white(i), 0.85 * white);  // the sample sigma of 500 samples is within 10 %
+    EXPECT_LT(e_white(i), 1.76 * white * 1.1);
+  }
+  // Sway on x: compare with the spread of the mean itself over 300 rests.
+  std::vector<double> means, errors, whites;
+  for (int r = 0; r < 300; ++r) {
+    const auto v = rest(true);
+    double sum = 0.0, sq = 0.0;
+    for (const auto& s : v) sum += s.gyro_rad_s.x();
+    const double mean = sum / 500.0;
+    for (const auto& s : v) sq += (s.gyro_rad_s.x() - mean) * (s.gyro_rad_s.x() - mean);
+    means.push_back(mean);
+    whites.push_back(std::sqrt(sq / 499.0 / 500.0));
+    errors.push_back(restMeanRateError(v).x());
+  }
+  double ss = 0.0;
+  for (double m : means) ss += m * m;  // the true mean is 0
+  const double spread = std::sqrt(ss / 300.0);
+  std::sort(errors.begin(), errors.end());
+  std::sort(whites.begin(), whites.end());
+  EXPECT_LT(whites[150], 0.35 * spread) << "the white figure should be optimistic here";
+  EXPECT_GT(errors[150], 0.6 * spread);  // 0.75 measured: ten block means, themselves correlated
+  EXPECT_LT(errors[150], 1.3 * spread);
 }
 
 }  // namespace

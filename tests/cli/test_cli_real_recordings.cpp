@@ -1,9 +1,11 @@
 // Real recordings from real IMUs (../shared/data/real, see its README: x-io NGIMU walks with the
 // publisher's results, an Xsens MTi static record), read as published. Skipped when the files are
-// absent; they must pass when present. Walks: foot-mounted ZUPT systems reach < 4 % of the distance
-// travelled in 95 % of tests (../shared/notes/calibration-and-detection.md): that is the bound
-// asserted. x-io's own offline method closes to 82 mm and 421 mm (its README); the figures reached
-// are in docs/validation.md ("Real recordings"): not yet below the publisher's. Static record: >= 99 % still in one segment, <= 1 cm of drift.
+// absent; they must pass when present. Walks: x-io's own offline method closes to 82 mm (short) and
+// 421 mm (long, its README). The long walk must close within the publisher's figure (0.29 m reached);
+// the short walk, where it is not reached (0.20 m), within 1 % of its path: the spread of its closure
+// over the detector and filter settings tried is 0.20-0.24 m (docs/validation.md, "Real recordings").
+// Smoothed and causal alike: both walks end in a rest, where the smoother cannot move the end.
+// Static record: >= 99 % still in one segment, <= 1 cm of drift.
 
 #include <gtest/gtest.h>
 
@@ -59,30 +61,31 @@ void expectStancesPerStride(const Walk& w) {
 }
 }  // namespace
 
-TEST(RealRecordings, ShortWalkClosesWithinThePublishersFigure) {
+TEST(RealRecordings, ShortWalkClosesWithinOnePercentOfItsPath) {
   const std::string f = realData("short_walk.csv");
   if (!std::filesystem::exists(f)) GTEST_SKIP() << "real recording absent: " << f;
   const Walk smoothed = walk(f, true);
-  EXPECT_LE(smoothed.closure_m, 0.04 * smoothed.path_m);
-  std::printf("short walk: 3-D closure %.3f m (x-io: 0.082 m)\n", smoothed.closure_m);
+  EXPECT_LE(smoothed.closure_m, 0.01 * smoothed.path_m);
+  std::printf("short walk: 3-D closure %.3f m (x-io: 0.082 m, not reached)\n", smoothed.closure_m);
   EXPECT_GT(smoothed.path_m, 20.0);  // a ~25 m loop
   EXPECT_LT(smoothed.path_m, 35.0);
   expectStancesPerStride(smoothed);
   const Walk causal = walk(f, false);
-  EXPECT_LE(causal.closure_m, 0.04 * causal.path_m);  // reported beside the smoothed figure
+  EXPECT_LE(causal.closure_m, 0.01 * causal.path_m);
 }
 
 TEST(RealRecordings, LongWalkClosesWithinThePublishersFigure) {
   const std::string f = realData("long_walk.csv");
   if (!std::filesystem::exists(f)) GTEST_SKIP() << "real recording absent: " << f;
+  constexpr double kPublisher_m = 0.421;  // x-io's README: AHRS, threshold stances, drift removal
   const Walk smoothed = walk(f, true);
-  EXPECT_LE(smoothed.closure_m, 0.04 * smoothed.path_m);
+  EXPECT_LE(smoothed.closure_m, kPublisher_m);
   std::printf("long walk: 3-D closure %.3f m (x-io: 0.421 m)\n", smoothed.closure_m);
   EXPECT_GT(smoothed.path_m, 50.0);  // a ~60 m loop
   EXPECT_LT(smoothed.path_m, 80.0);
   expectStancesPerStride(smoothed);
   const Walk causal = walk(f, false);
-  EXPECT_LE(causal.closure_m, 0.04 * causal.path_m);
+  EXPECT_LE(causal.closure_m, kPublisher_m);
 }
 
 namespace {
