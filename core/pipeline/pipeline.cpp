@@ -125,6 +125,18 @@ void Pipeline::levelFromRest() {
   strapdown_.setState(start);
   out_.nav = strapdown_.state();
   initial_out_.nav = out_.nav;
+  if (a.level_ok && options_.aiding != AidingMode::None) {
+    // The levelled tilt is as good as the accelerometer bias: tell the filter so (its noise part is
+    // the mean's standard error). Without it the first turns split a tilt/bias error by their priors;
+    // x-io's long walk climbed 0.21 m, 0.05 m with it (docs/validation.md). With the mount estimated
+    // the IMU's tilt is still what levelling measured: the mount's pitch prior stays with the mount.
+    Eigen::Vector3d sq = Eigen::Vector3d::Zero();
+    for (const auto& s : rest_) sq += (s.dvel_m_s / s.dt_s - r.mean_f_b_m_s2).cwiseAbs2();
+    const double n = static_cast<double>(rest_.size());
+    const double g = r.mean_f_b_m_s2.norm();
+    filter_.levelledTiltPrior(start.C_n_b, g, std::sqrt(sq.sum() / 3.0 / ((n - 1.0) * n)) / g);
+    if (smoother_) smoother_->setStartCovariance(filter_.covariance());
+  }
 }
 
 void Pipeline::finishRest() {
@@ -155,6 +167,13 @@ void Pipeline::finishRest() {
     }
     const Eigen::Vector3d w_ie_n = earthRateNed(std::sin(options_.initial.lat_rad), std::cos(options_.initial.lat_rad));
     const Eigen::Vector3d bias = sum_dth / sum_dt - strapdown_.state().C_n_b.transpose() * w_ie_n;
+    // The rest has measured the bias to its mean's standard error (restMeanRateError: a standing
+    // person's sway included); the filter is told so. Left at the 1 deg/s prior, the ZUPTs took the
+    // swing's unmodelled errors (scale, g-sensitivity) for bias: on x-io's long walk the estimate moved
+    // by 0.3-0.5 deg/s, while the raw end rest shows the bias unchanged to 0.02 deg/s, and heading ran
+    // off with it (docs/validation.md).
+    filter_.setGyroBiasSigma(restMeanRateError(rest_));
+    if (smoother_) smoother_->setStartCovariance(filter_.covariance());
     options_.gyro_bias_rad_s += bias;
     for (auto& s : rest_) s.dtheta_rad -= bias * s.dt_s;
     out_.gyro_bias_rad_s = options_.gyro_bias_rad_s;
