@@ -90,17 +90,22 @@ TEST(RealRecordings, LongWalkClosesWithinThePublishersFigure) {
 
 namespace {
 // RepoIMU's TStick static record: `;`-separated, a group row and an axis row, then time [s], the
-// (all-zero) Vicon quaternion, acceleration [m/s^2], rate [rad/s], magnetometer; z up.
-const char* kTStickColumns = "time [s],-,-,-,-,ax [m/s^2],ay [m/s^2],az [m/s^2],gx [rad/s],gy [rad/s],gz [rad/s],-,-,-,-";
+// (all-zero) Vicon quaternion, acceleration [m/s^2], rate [rad/s], magnetometer; z up. The header rows
+// end in a ';' the data rows do not have: 15 header fields, 14 data fields.
+const char* kTStickColumns = "time [s],-,-,-,-,ax [m/s^2],ay [m/s^2],az [m/s^2],gx [rad/s],gy [rad/s],gz [rad/s],-,-,-";
 
-// The record as published when the reader takes it (`;` and two header rows, with --columns), else a
-// comma copy whose header row names the columns, said so: the reading is the reader's to prove (tests/io), this file proves
-// what detection and aiding make of the data.
+// The record as published: the reader understands its two header rows ("IMU Acceleration" + "X"), and
+// --columns maps it the same. Should the reader ever fail on it, the test fails, and goes on with a
+// comma copy so that what detection and aiding make of the data is still checked.
 std::vector<std::string> tstickInput(const std::string& f, bool& as_published) {
-  const auto probe = runCli({"convert", f, "--columns", kTStickColumns, "--output", test::scratchPath("tstick_probe.csv")});
-  as_published = probe.code == 0;
-  if (as_published) return {f, "--columns", kTStickColumns};
-  std::printf("TStick not readable as published yet (%s): using a comma copy\n", probe.err.substr(0, 200).c_str());
+  const auto probe = runCli({"convert", f, "--output", test::scratchPath("tstick_probe.csv")});
+  const auto mapped = runCli({"convert", f, "--columns", kTStickColumns, "--output", test::scratchPath("tstick_mapped.csv")});
+  as_published = probe.code == 0 && mapped.code == 0;
+  EXPECT_TRUE(as_published) << probe.err.substr(0, 300) << mapped.err.substr(0, 300);
+  if (as_published) {
+    EXPECT_EQ(test::readFile(test::scratchPath("tstick_probe.csv")), test::readFile(test::scratchPath("tstick_mapped.csv")));
+    return {f};
+  }
   std::ifstream in(f);
   std::ofstream out(test::scratchPath("tstick_commas.csv"));
   out << "time [s],-,-,-,-,ax [m/s^2],ay [m/s^2],az [m/s^2],gx [rad/s],gy [rad/s],gz [rad/s],-,-,-\n";
