@@ -34,15 +34,16 @@ void SessionModel::append(quint64 job, const SessionBatch& batch) {
   if (job != job_ || complete_) return;
   std::array<float, kNavChannels> v{};
   for (const PipelineOutput& o : batch.outputs) {
-    // The tracker resolves pitch loops (and unwraps yaw); the yaw channel is stored in [0, 360) deg,
-    // the CSV's and the PDF's convention, and the yaw plot cuts its trace where it wraps.
+    // The tracker unwraps yaw (and resolves pitch loops), so a heading through north, or jittering
+    // about it, is a continuous trace instead of a 360 deg jump; the yaw plot labels and reads it
+    // modulo 360 (the CSV's and the PDF's [0, 360)), as a compass tape does.
     const EulerAngles e = euler_.update(o.nav.C_n_b);
     const Eigen::Vector3d ned = nedFromGeodetic(o.nav.position(), info_.origin);
     v[kRoll] = deg(e.roll_rad);
     v[kPitch] = deg(e.pitch_rad);
-    double yaw_deg = std::fmod(units::radToDeg(e.yaw_rad), 360.0);
-    if (yaw_deg < 0.0) yaw_deg += 360.0;
-    v[kYaw] = f(yaw_deg >= 360.0 ? 0.0 : yaw_deg);
+    // Shift the unwrapped trace by whole turns so it starts within [0, 360) deg.
+    if (nav_.empty()) yaw_offset_deg_ = -360.0 * std::floor(units::radToDeg(e.yaw_rad) / 360.0);
+    v[kYaw] = f(units::radToDeg(e.yaw_rad) + yaw_offset_deg_);
     for (int i = 0; i < 3; ++i) {
       v[static_cast<std::size_t>(kVelN + i)] = f(o.nav.vel_n_m_s[i]);
       v[static_cast<std::size_t>(kPosN + i)] = f(ned[i]);

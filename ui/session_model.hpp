@@ -84,6 +84,7 @@ class SessionModel : public QObject {
   Intervals gaps_;
   bool open_interval_ = false;
   EulerTracker euler_;
+  double yaw_offset_deg_ = 0.0;
   RunInfo info_;
   quint64 job_ = 0;
   bool complete_ = false;

@@ -184,13 +184,14 @@ class PlotReduceTest : public QObject {
   }
 
   // Issue 16: a trace is never drawn across a link gap, and the yaw plot speaks the CSV's and the PDF's
-  // convention (0..360 deg): stored wrapped, its trace is cut where it wraps instead of crossing the plot.
-  void gapsAndWrapsCutTheTrace() {
+  // convention (0..360 deg) in its labels and readout, while its (unwrapped) trace runs on through
+  // north: a heading jittering about north is one line, not two bands at 0 and 360.
+  void gapsCutTheTraceAndHeadingReadsLikeACompass() {
     sd::ui::History h(1);
     for (int i = 0; i <= 2000; ++i) {
       const double t = i * 0.01;
       if (t > 8.0 && t < 10.0) continue;  // 2 s without a sample: the link was lost
-      const float yaw = static_cast<float>(std::fmod(330.0 + 6.0 * t, 360.0));  // through north at t = 5 s
+      const float yaw = static_cast<float>(300.0 + 6.0 * t);  // unwrapped: through north at t = 10 s
       h.append(t, {&yaw, 1});
     }
     const sd::ui::Intervals gaps{{8.0, 10.0}}, none;
@@ -202,21 +203,37 @@ class PlotReduceTest : public QObject {
     plot.show();
     QVERIFY(QTest::qWaitForWindowExposed(&plot));
     plot.refresh();
-    QCOMPARE(plot.lastPieceCount(), 1);  // a plain series: one line, across the gap and the wrap
+    QCOMPARE(plot.lastPieceCount(), 1);  // no gaps given: one line
     plot.setGaps(&gaps);
+    plot.setValueModulus(360.0);
     axis.setRange(0.0, 19.0);
     plot.refresh();
-    QCOMPARE(plot.lastPieceCount(), 2);  // cut at the gap
-    plot.setValueModulus(360.0);
+    QCOMPARE(plot.lastPieceCount(), 2);  // cut at the gap, not at north
+    const auto& values = plot.axes().valueTicks();
+    QVERIFY(values.back() > 360.0);  // the ticks past north...
+    const double step = values[1] - values[0];
+    QVERIFY2(std::abs(360.0 / step - std::round(360.0 / step)) < 1e-9, qPrintable(QString::number(step)));
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      const double label = std::fmod(values[k], 360.0);  // ...read as a compass does
+      QCOMPARE(plot.axes().yTicks()[k].label.text(), QString::asprintf("%.4g", label));
+    }
+    plot.setCursorTime(15.0, true);  // 390 deg unwrapped: 30 deg
+    QVERIFY2(plot.readoutText().contains(QStringLiteral("yaw 30.00")), qPrintable(plot.readoutText()));
+    plot.setGaps(&none);
     axis.setRange(0.0, 20.0);
     plot.refresh();
-    QCOMPARE(plot.lastPieceCount(), 3);  // and where 359.x deg becomes 0.x deg, t = 5 s
-    plot.setGaps(&none);
-    axis.setRange(0.0, 19.0);
+    QCOMPARE(plot.lastPieceCount(), 1);
+    // Turning more than a full circle in view (300 -> 720 deg over 70 s): drawn wrapped into [0, 360),
+    // cut at each of the two wraps, the axis on 0..360.
+    for (int i = 2001; i <= 7000; ++i) {
+      const float yaw = static_cast<float>(300.0 + 6.0 * i * 0.01);
+      h.append(i * 0.01, {&yaw, 1});
+    }
+    axis.setExtent(0.0, 70.0);
+    axis.setRange(0.0, 70.0);
     plot.refresh();
-    QCOMPARE(plot.lastPieceCount(), 2);
-    plot.setCursorTime(10.0, true);  // 390 deg: 30 deg
-    QVERIFY2(plot.readoutText().contains(QStringLiteral("yaw 30.00")), qPrintable(plot.readoutText()));
+    QCOMPARE(plot.lastPieceCount(), 3);
+    QVERIFY(plot.yRange().first < 0.0 + 1e-9 && plot.yRange().first > -30.0 && plot.yRange().second < 390.0);
   }
 
   // A TimePlot's axes (drawn by AxisLayer, not Qt Charts): the value range holds the data with the

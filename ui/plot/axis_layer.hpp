@@ -79,6 +79,11 @@ class AxisLayer : public QGraphicsItem {
     update();
   }
   const QString& yTitle() const { return y_title_; }
+  // Value labels modulo m, in [0, m) (0: as they are): TimePlot::setValueModulus.
+  void setLabelModulus(double m) {
+    modulus_ = m;
+    lo_ = hi_ = 0.0;  // relabel at the next setRanges
+  }
   // The time axis [t0, t1] (ticks on multiples of a round step, about 6 intervals, labels %.6g) and
   // the value axis [lo, hi] over the plot area: linear with ticks on multiples of `step` labelled
   // %.4g, or log10 (step ignored) with ticks on the decades labelled %g. Unchanged inputs cost nothing.
@@ -110,7 +115,7 @@ class AxisLayer : public QGraphicsItem {
         for (double v : values_) {
           const double u = log ? std::log10(v) : v;
           y_.push_back({area.bottom() - (u - a) / (b - a) * area.height(),
-                        label(QString::asprintf(log ? "%g" : "%.4g", v))});
+                        label(QString::asprintf(log ? "%g" : "%.4g", modulo(v)))});
         }
       }
       update();
@@ -156,6 +161,11 @@ class AxisLayer : public QGraphicsItem {
   }
 
  private:
+  double modulo(double v) const {
+    if (!(modulus_ > 0.0)) return v;
+    const double w = std::fmod(std::fmod(v, modulus_) + modulus_, modulus_);
+    return std::abs(w - modulus_) < 1e-9 * modulus_ || std::abs(w) < 1e-9 * modulus_ ? 0.0 : w;  // no "-0", "360"
+  }
   QStaticText label(const QString& text) const {
     QStaticText s(text);
     s.setTextFormat(Qt::PlainText);
@@ -164,7 +174,7 @@ class AxisLayer : public QGraphicsItem {
   }
   QRectF area_;
   double left_ = 66, bottom_ = 38;
-  double t0_ = 0, t1_ = 0, lo_ = 0, hi_ = 0, step_ = 0;
+  double t0_ = 0, t1_ = 0, lo_ = 0, hi_ = 0, step_ = 0, modulus_ = 0;
   bool log_ = false;
   std::vector<Tick> x_, y_;
   std::vector<double> values_;

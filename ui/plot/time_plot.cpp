@@ -190,6 +190,12 @@ void TimePlot::addSeries(const SeriesSpec& spec) {
   applyPens();
 }
 
+void TimePlot::setValueModulus(double m) {
+  modulus_ = m;
+  axes_->setLabelModulus(m);
+  have_y_ = false;  // new ticks at the next refresh
+}
+
 void TimePlot::setDark(bool dark) {
   dark_ = dark;
   chart()->setTheme(dark ? QChart::ChartThemeDark : QChart::ChartThemeLight);
@@ -264,6 +270,17 @@ void TimePlot::refresh() {
     last_points_ += static_cast<int>(b.points.size());
   }
   double lo = yr.valid ? yr.min : 0.0, hi = yr.valid ? yr.max : 1.0;
+  // An angle that turns more than a full circle in view: the tape's labels would repeat, so it is drawn
+  // wrapped into [0, m) instead, cut where it wraps (below).
+  const bool was_wrapped = wrapped_;
+  wrapped_ = modulus_ > 0.0 && yr.valid && hi - lo > modulus_;
+  if (wrapped_ != was_wrapped) axes_->setLabelModulus(wrapped_ ? 0.0 : modulus_);  // wrapped: 0 .. 360 as they are
+  if (wrapped_) {
+    for (auto& b : series_)
+      for (QPointF& p : b.points) p.setY(std::fmod(std::fmod(p.y(), modulus_) + modulus_, modulus_));
+    lo = 0.0;
+    hi = modulus_;
+  }
   if (log_y_) {
     // At most six decades below the top: zeros (detector not yet running) must not stretch the axis.
     hi = std::max(hi, 1e-3);
@@ -285,6 +302,13 @@ void TimePlot::refresh() {
       y_lo_ = lo - pad;
       y_hi_ = hi + pad;
       y_step_ = niceStep(hi - lo + 2 * pad, 4);
+      if (modulus_ > 0.0 && y_step_ >= 10.0) {
+        // The step nearest the nice one that divides a 360 deg turn (1, 2, 5 and their tenths do).
+        double best = 90.0;
+        for (double c : {10.0, 15.0, 30.0, 45.0, 90.0, 180.0})
+          if (std::abs(std::log(c / y_step_)) < std::abs(std::log(best / y_step_))) best = c;
+        y_step_ = best;
+      }
     }
   }
   have_y_ = true;
@@ -301,8 +325,7 @@ void TimePlot::refresh() {
     const QList<QPointF>& pts = series_[i].points;
     line.clear();
     cuts.clear();
-    // One polyline per stretch between link gaps (nothing was measured there) and, for angles, between
-    // wraps (the reduced points of a column are in time order, so a wrap is a step between two of them).
+    // One polyline per stretch between link gaps: nothing was measured there.
     std::size_t g = 0;
     QPolygonF part;
     for (qsizetype k = 0; k <= pts.size(); ++k) {
@@ -311,7 +334,8 @@ void TimePlot::refresh() {
         while (g < gaps_->size() && (*gaps_)[g].second <= pts[k - 1].x()) ++g;
         cut = g < gaps_->size() && pts[k - 1].x() <= (*gaps_)[g].first && pts[k].x() >= (*gaps_)[g].second;
       }
-      if (!cut && k > 0 && modulus_ > 0.0) cut = std::abs(pts[k].y() - pts[k - 1].y()) > 0.5 * modulus_;
+      // Wrapped: where it wraps (a column's reduced points are in time order, so a wrap is a step).
+      if (!cut && k > 0 && wrapped_) cut = std::abs(pts[k].y() - pts[k - 1].y()) > 0.5 * modulus_;
       if (cut && !part.isEmpty()) {
         // Dashed (1-sigma) lines keep their polyline: the dash pattern follows the path.
         if (!series_[i].spec.dashed) compactColumns(part);

@@ -60,10 +60,10 @@ class TimePlot : public QChartView {
   void setStationary(const Intervals* intervals) { stationary_ = intervals; }
   // Link gaps: shaded grey, and every trace is cut there (nothing was measured).
   void setGaps(const Intervals* intervals) { gaps_ = intervals; }
-  // The values are angles modulo `m` (0: plain values), e.g. a heading in [0, 360) deg: the trace is
-  // cut where it wraps (a step of more than m / 2) instead of drawing a line across the plot, and
-  // the readout shows the value in [0, m).
-  void setValueModulus(double m) { modulus_ = m; }
+  // The values are angles modulo `m` (0: plain values), given continuous (an unwrapped heading): the
+  // value axis is labelled and the readout shows them in [0, m), as a compass tape, on steps that divide
+  // a turn; a trace that turns more than m in view is drawn wrapped into [0, m), cut where it wraps.
+  void setValueModulus(double m);
   void setAnnotations(const AnnotationModel* model) { annotations_ = model; }
   // Extra text after the readout values at a time (e.g. 1-sigma figures).
   void setExtraReadout(std::function<QString(double)> f) { extra_readout_ = std::move(f); }
@@ -121,6 +121,7 @@ class TimePlot : public QChartView {
   bool dark_ = false;
   double min_y_span_ = 1e-6;
   double modulus_ = 0.0;
+  bool wrapped_ = false;  // the last refresh drew the angle wrapped (it turned more than modulus_ in view)
   std::vector<Bound> series_;
   TraceLayer* traces_;
   Key drawn_;
