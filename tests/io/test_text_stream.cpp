@@ -45,6 +45,15 @@ std::vector<ImuSample> decode(TextStreamDecoder& d, const std::string& bytes, un
   return out;
 }
 
+// decode(), then the end of the stream: a partial last line and anything held back.
+std::vector<ImuSample> decodeToEnd(TextStreamDecoder& d, const std::string& bytes, unsigned seed) {
+  auto out = decode(d, bytes, seed);
+  d.finish(1.0);
+  ImuSample s;
+  while (d.next(s)) out.push_back(s);
+  return out;
+}
+
 void expectSame(const std::vector<ImuSample>& a, const std::vector<ImuSample>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -213,10 +222,7 @@ TEST(TextStreamDecoder, AbsurdReadingsAndACutLastNumberAreBadLinesAsInTheFileRea
   const auto file = readFile(test::writeFile("absurd.csv", bytes));
   ASSERT_EQ(file.size(), 97u);
   TextStreamDecoder d(TextStreamDecoder::Options{});
-  auto live = decode(d, bytes, 5);
-  d.finish(1.0);
-  ImuSample x;
-  while (d.next(x)) live.push_back(x);
+  const auto live = decodeToEnd(d, bytes, 5);
   expectSame(file, live);
   EXPECT_EQ(d.counters().implausible_lines, 3u);
   EXPECT_EQ(d.counters().cut_lines, 1u);
@@ -241,10 +247,7 @@ TEST(TextStreamDecoder, OneBadTimeStampIsRejectedAloneAndARealGapKeptAsInTheFile
     std::ifstream in(path, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     TextStreamDecoder d(TextStreamDecoder::Options{});
-    auto live = decode(d, bytes, 4);
-    d.finish(1.0);
-    ImuSample x;
-    while (d.next(x)) live.push_back(x);
+    const auto live = decodeToEnd(d, bytes, 4);
     expectSame(file, live);
     const bool lone = std::string(name) == "read_one_bad_time.csv";
     EXPECT_EQ(live.size(), lone ? 99u : 100u) << name;
