@@ -349,7 +349,7 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
     for (int i = 0; i < 3; ++i) scalarUpdate(unitRow(kVel + i), nav.vel_n_m_s(i), r_zupt, &headingHeld());
     measured = true;
   }
-  if (stationary && options_.zaru) {
+  if (stationary && options_.zaru && stop_time_s_ >= options_.zaru_after_s) {
     // A still body turns with the earth: expected rate C_b_n w_ie. The mean rate over the epoch has
     // the white-noise variance N^2 / dt (dK w_ie is below 1e-6 rad/s and left out of H).
     const Eigen::Vector3d rate = acc_dtheta_b_ / acc_dt_s_;

@@ -61,6 +61,9 @@ using ErrorRow = Eigen::Matrix<double, 1, es::kStates>;
 struct AidingOptions {
   bool zupt = true;          // velocity = 0 while stationary
   bool zaru = true;          // angular rate = earth rate while stationary
+  // ZARU only once a stop has lasted this long (0: at once). A foot rolls over its contact point in
+  // a stance, but a foot still for longer than any stance is planted: standing, not stepping.
+  double zaru_after_s = 0.0;
   bool nhc = false;          // body lateral and vertical velocity = 0 while moving (wheeled carts)
   bool height_hold = false;  // height = start height (level floor)
   // ZUPT noise: sigma^2 = zupt_sigma^2 + onset^2 exp(-2 t / onset_time), t the time since the stop

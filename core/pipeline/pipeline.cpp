@@ -155,9 +155,10 @@ void Pipeline::finishRest() {
   rr.refused = rr.needed && motion && (rr.still_s < options_.min_rest_s - 1e-9 || still < 2);
   rest_.resize(still);
   levelFromRest();
-  if (!options_.aiding_options.zaru && options_.aiding != AidingMode::None && rest_.size() >= 2) {
-    // Without ZARU (a foot rolls in its stances) nothing but the start rest tells the filter the gyro
-    // bias, and ZUPT does not observe the vertical one at all: heading would drift with it. The rest's
+  const bool zaru_at_stops = options_.aiding_options.zaru && options_.aiding_options.zaru_after_s <= 0.0;
+  if (!zaru_at_stops && options_.aiding != AidingMode::None && rest_.size() >= 2) {
+    // Without ZARU at every stop (a foot rolls in its stances) only the long rests tell the filter the
+    // gyro bias, and ZUPT does not observe the vertical one at all: heading would drift with it. The rest's
     // mean rate, less the earth's rate at the levelled attitude, is taken as the bias.
     Eigen::Vector3d sum_dth = Eigen::Vector3d::Zero();
     double sum_dt = 0.0;
@@ -202,13 +203,13 @@ void Pipeline::finishRest() {
   rest_.shrink_to_fit();
   // The held rest samples: still up to the cut, then what the detector says of the motion after it.
   std::size_t k = 0;
-  moving_in_lookahead_ = 0;
+  moving_times_s_.clear();
   for (Pending& p : lookahead_) {
     if (k < seen) {
       p.stationary = k < still;
       if (k >= still && !useResidual()) p.detection = detector_->update(calibrated(p.raw, true));
     }
-    if (!p.stationary) ++moving_in_lookahead_;
+    if (!p.stationary) moving_times_s_.push_back(p.raw.time_s);
     ++k;
   }
 }
@@ -320,9 +321,15 @@ void Pipeline::drain(bool all) {
   while (!lookahead_.empty() &&
          (all || lookahead_.back().raw.time_s - lookahead_.front().raw.time_s >= lookahead_s_)) {
     const Pending p = lookahead_.front();
-    // ZUPT only when this sample and everything after it in the look-ahead are still.
-    process(p, p.stationary && moving_in_lookahead_ == 0);
-    if (!p.stationary) --moving_in_lookahead_;
+    if (!p.stationary) moving_times_s_.pop_front();
+    // ZUPT only when this sample and the look-ahead after it are still: up to the first sample
+    // lookahead_s_ later (everything held, when none is that late). Not the whole queue: a start rest
+    // drains at once with the motion that ended it queued behind, and its still samples get ZUPT.
+    const auto horizon = std::lower_bound(lookahead_.begin(), lookahead_.end(), p.raw.time_s + lookahead_s_,
+                                          [](const Pending& q, double t) { return q.raw.time_s < t; });
+    const bool clear_ahead = moving_times_s_.empty() ||
+                             (horizon != lookahead_.end() && moving_times_s_.front() > horizon->raw.time_s);
+    process(p, p.stationary && clear_ahead);
     lookahead_.pop_front();
   }
 }
@@ -339,7 +346,7 @@ void Pipeline::pushOne(const ImuSample& raw, double gap_before_s, bool still) {
   p.gap_before_s = gap_before_s;
   if (still) p.stationary = true;  // a still window after a gap: ZUPT at once
   lookahead_.push_back(p);
-  if (!p.stationary) ++moving_in_lookahead_;
+  if (!p.stationary) moving_times_s_.push_back(p.raw.time_s);
   if (rest_ended_) {
     rest_ended_ = false;
     finishRest();

@@ -214,7 +214,7 @@ class Pipeline {
   std::optional<RtsSmoother> smoother_;
   std::deque<Pending> lookahead_;
   double lookahead_s_ = 0.0;
-  std::size_t moving_in_lookahead_ = 0;
+  std::deque<double> moving_times_s_;  // times of the moving samples in lookahead_, oldest first
   std::vector<PipelineOutput> ready_;
   PipelineOutput out_;
   GapGuard gap_guard_;

@@ -245,7 +245,7 @@ TEST(RunJournal, AJournaledFootProfileIsTheProfileTheRunIsProcessedWith) {
   EXPECT_EQ(o.profile_name, "foot");
   EXPECT_EQ(o.detector.window_s, foot.detector.window_s);
   EXPECT_FALSE(o.residual_detector);
-  EXPECT_FALSE(o.aiding_options.zaru);
+  EXPECT_EQ(o.aiding_options.zaru_after_s, foot::kStanding_s);
 }
 
 TEST_F(JournaledRun, AppliedGyroBiasTurnsTheHeadingByBiasTimesDuration) {

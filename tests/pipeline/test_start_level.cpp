@@ -7,6 +7,7 @@
 
 #include "core/nav/rotation.hpp"
 #include "core/nav/units.hpp"
+#include "core/pipeline/motion_profile.hpp"
 #include "core/pipeline/pipeline.hpp"
 
 using namespace sd;
@@ -98,6 +99,29 @@ TEST(StartLevel, AMovingRestIsCutToItsStillPart) {
       ASSERT_FALSE(o.zupt) << o.nav.time_s;
     }
   EXPECT_NEAR(units::radToDeg(eulerFromDcm(r.out.front().nav.C_n_b).roll_rad), 10.0, 0.02);
+}
+
+TEST(StartLevel, TheStillPartOfACutRestIsAStop) {
+  // The rest's samples are held until its verdict, then drained at once with the motion that ended it
+  // queued behind. The look-ahead must reach only lookahead_s ahead of each: the still part is a stop
+  // (ZUPT) up to the look-ahead before the cut. Before, none of it was, and a 13 s real start rest
+  // ran off at 0.4 m/s (x-io short walk, --rest-capture-s 20).
+  for (const MotionProfile profile : {MotionProfile::Cart, MotionProfile::Foot}) {
+    PipelineOptions o = options(true);
+    applyMotionProfile(profile, o);
+    o.rest_capture_s = 6.0;
+    const LevelRun r = run(tilted(8.0, 2.2), o);
+    ASSERT_TRUE(r.rest.motion) << toString(profile);
+    std::size_t stops = 0;
+    for (const auto& out : r.out)
+      if (out.nav.time_s > 0.0 && out.nav.time_s < r.rest.still_s - o.zupt_lookahead_s) {
+        ASSERT_TRUE(out.zupt) << toString(profile) << " at " << out.nav.time_s;
+        ++stops;
+        // A stop holds the velocity at the ZUPT noise: mm/s, where 1.5 s free would reach cm/s.
+        ASSERT_LT(out.nav.vel_n_m_s.norm(), 0.005) << toString(profile) << " at " << out.nav.time_s;
+      }
+    EXPECT_GT(stops, 100u) << toString(profile);
+  }
 }
 
 TEST(StartLevel, ARestTooShortIsRefusedWhereNeeded) {

@@ -258,7 +258,7 @@ class PanelsTest : public QObject {
     QCOMPARE(o.detector.window_s, foot.detector.window_s);
     QCOMPARE(o.residual_detector, false);
     QCOMPARE(o.zupt_lookahead_s, 0.0);
-    QCOMPARE(o.aiding_options.zaru, false);
+    QCOMPARE(o.aiding_options.zaru_after_s, foot::kStanding_s);
     QVERIFY(!w.panel()->detectorBox()->isEnabled());
     QVERIFY(!w.panel()->field(QStringLiteral("var_gx"))->isEnabled());
     w.panel()->setProfile(MotionProfile::Cart);
