@@ -137,7 +137,10 @@ void ErrorStateFilter::levelledTiltPrior(const Eigen::Matrix3d& C_n_b, double gr
   record_.P_post = P_;
 }
 
-void ErrorStateFilter::setNoise(const ImuNoise& noise) {
+void ErrorStateFilter::setNoise(const ImuNoise& noise) { setNoise(noise, noise.gyro_white_rad_s_sqrt_hz); }
+
+void ErrorStateFilter::setNoise(const ImuNoise& noise, const Eigen::Vector3d& still_gyro_white_rad_s_sqrt_hz) {
+  still_gyro_white_rad_s_sqrt_hz_ = still_gyro_white_rad_s_sqrt_hz;
   if (noise.gyro_scale_misalignment != noise_.gyro_scale_misalignment) {
     resetScalePrior(P_, noise.gyro_scale_misalignment);
     P_xm_.middleRows<9>(kGyroScale).setZero();
@@ -351,19 +354,25 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
   }
   if (stationary && options_.zaru && stop_time_s_ >= options_.zaru_after_s) {
     // A still body turns with the earth: expected rate C_b_n w_ie. The mean rate over the epoch has
-    // the white-noise variance N^2 / dt (dK w_ie is below 1e-6 rad/s and left out of H).
+    // the still sensor's white-noise variance N^2 / dt (dK w_ie is below 1e-6 rad/s and left out of
+    // H); not the swing errors a foot's time update adds, which a still foot does not have.
     const Eigen::Vector3d rate = acc_dtheta_b_ / acc_dt_s_;
     const Eigen::Vector3d expected = nav.C_n_b.transpose() * earth.omega_ie_n;
-    for (int i = 0; i < 3; ++i) {
-      const double n = noise_.gyro_white_rad_s_sqrt_hz(i);
-      const double r = n * n / acc_dt_s_ + options_.zaru_floor_rad_s * options_.zaru_floor_rad_s;
+    const Eigen::Vector3d n = still_gyro_white_rad_s_sqrt_hz_;
+    const Eigen::Vector3d r = n.cwiseAbs2() / acc_dt_s_ + Eigen::Vector3d::Constant(options_.zaru_floor_rad_s * options_.zaru_floor_rad_s);
+    // Stops called at once (the cart's) come from the residual detector, which tested this very
+    // residual over its window; a stop after zaru_after_s comes from a stance detector that allows
+    // motion, so its rate is tested here.
+    if (options_.zaru_after_s <= 0.0 || zaruGatePasses(rate - expected, r)) {
+      for (int i = 0; i < 3; ++i) {
       // The x/y rates see heading only through correlations that the held ZUPT/NHC updates leave
       // one-sided: let them move it and a 1.5 s stop turned the heading by up to 2.7 deg (rectangle,
       // seed 16). The z rate keeps its heading correction: heading error is the z bias integrated
       // since the last stop.
-      scalarUpdate(unitRow(kGyroBias + i), rate(i) - expected(i), r, i < 2 ? &headingHeld() : nullptr);
+        scalarUpdate(unitRow(kGyroBias + i), rate(i) - expected(i), r(i), i < 2 ? &headingHeld() : nullptr);
+      }
+      measured = true;
     }
-    measured = true;
   }
   if (!stationary && options_.nhc) {
     // v_v = C_v_b C_b_n v_n: the constraint holds in the vehicle frame (the IMU may sit turned on it);
@@ -398,6 +407,18 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
     corrected_ = true;
   }
   record_.P_post = P_;
+}
+
+bool ErrorStateFilter::zaruGatePasses(const Eigen::Vector3d& residual_rad_s, const Eigen::Vector3d& r) {
+  // A "stop" that still turns (a foot shuffling in place, which a stance detector allows) is not at
+  // zero rate: the residual left after the bias estimate must fit the still noise and the bias's
+  // uncertainty, or the stop gets no ZARU (it keeps its ZUPT).
+  const Eigen::Vector3d e = residual_rad_s - dx_.segment<3>(kGyroBias);
+  Eigen::Matrix3d s = P_.block<3, 3>(kGyroBias, kGyroBias);
+  s.diagonal() += r;
+  if (e.dot(s.ldlt().solve(e)) < options_.zupt_gate_chi2) return true;
+  ++rejected_zarus_;
+  return false;
 }
 
 Eigen::Matrix3d ErrorStateFilter::stillAccelResidualCov(const NavState& nav, double gravity_m_s2, double dt_s) const {

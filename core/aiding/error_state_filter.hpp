@@ -79,7 +79,7 @@ struct AidingOptions {
   double height_sigma_m = 0.01;
   // ZARU noise: the gyro white noise over the epoch plus this floor for unmodelled motion.
   double zaru_floor_rad_s = 1e-5;
-  // Innovation gate for ZUPT (3-dof chi-square): a "stop" whose velocity the filter cannot explain
+  // Innovation gate for ZUPT, and for ZARU on the rate residual (3-dof chi-square): a "stop" whose velocity the filter cannot explain
   // (a detector false alarm mid-push) is rejected instead of wrecking attitude and biases.
   double zupt_gate_chi2 = 21.1;  // chi2(3) 99.99 %
   double covariance_interval_s = 0.02;  // 0: every sample
@@ -151,7 +151,10 @@ class ErrorStateFilter {
   // gravity, phi_h = A C_n_b dba, plus the levelling's own noise `sigma_rad`. Rewrites the tilt rows.
   void levelledTiltPrior(const Eigen::Matrix3d& C_n_b, double gravity_m_s2, double sigma_rad);
   // New noise figures (e.g. from the start-of-run rest); resets the dK prior when its sigma changed.
+  // `still_gyro_white` is the gyro's white noise at rest, for ZARU, when `noise` also carries what
+  // motion adds (a foot's swing errors); by default the same as noise's.
   void setNoise(const ImuNoise& noise);
+  void setNoise(const ImuNoise& noise, const Eigen::Vector3d& still_gyro_white_rad_s_sqrt_hz);
   const ImuNoise& noise() const { return noise_; }
   const ErrorCovariance& covariance() const { return P_; }
   const AidingOptions& options() const { return options_; }
@@ -178,6 +181,7 @@ class ErrorStateFilter {
   Eigen::Matrix3d stillAccelResidualCov(const NavState& nav, double gravity_m_s2, double dt_s) const;
   Eigen::Matrix3d stillGyroResidualCov(double dt_s) const;
   std::uint64_t rejectedZupts() const { return rejected_zupts_; }
+  std::uint64_t rejectedZarus() const { return rejected_zarus_; }  // stops still turning (zaruGatePasses)
 
  private:
   void beginEpoch();
@@ -191,8 +195,12 @@ class ErrorStateFilter {
                        const ErrorVector* gain_mask);
   void inject(NavState& nav, const EpochEarth& earth);
 
+  // Whether a stop's rate residual fits a still sensor (ZARU's gate); counts the rejections.
+  bool zaruGatePasses(const Eigen::Vector3d& residual_rad_s, const Eigen::Vector3d& r);
+
   AidingOptions options_;
   ImuNoise noise_;
+  Eigen::Vector3d still_gyro_white_rad_s_sqrt_hz_ = noise_.gyro_white_rad_s_sqrt_hz;
   Geodetic origin_;
   double hold_height_m_;
   ErrorCovariance P_;
@@ -203,6 +211,7 @@ class ErrorStateFilter {
   FilterRecord record_;
   bool corrected_ = false;
   std::uint64_t rejected_zupts_ = 0;
+  std::uint64_t rejected_zarus_ = 0;
   double stop_time_s_ = 0.0;  // time since the current run of ZUPT epochs began
 
   // Mount: C_v_b and, when estimated, the error mu = (pitch, yaw) about the vehicle's y and z axes

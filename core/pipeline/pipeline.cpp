@@ -61,7 +61,8 @@ Pipeline::Pipeline(const PipelineOptions& options)
   rest_report_.declared_s = options_.rest_capture_s;
   rest_report_.needed = options_.level_from_rest || (options_.aiding != AidingMode::None && !options_.noise);
   const bool need_rest = options_.detector_from_rest || rest_report_.needed;
-  filter_.setNoise(withDynamic(provisionalNoise(options_)));
+  const ImuNoise provisional = provisionalNoise(options_);
+  filter_.setNoise(withDynamic(provisional), provisional.gyro_white_rad_s_sqrt_hz);
   if (need_rest) {
     StartRestOptions ro;
     ro.max_s = options_.rest_capture_s;
@@ -197,7 +198,8 @@ void Pipeline::finishRest() {
     for (const auto& s : rest_) var += (sampleRates(s) - mean).cwiseAbs2();
     var /= static_cast<double>(rest_.size() - 1);
     const double dt = (rest_.back().time_s - (rest_.front().time_s - rest_.front().dt_s)) / static_cast<double>(rest_.size());
-    filter_.setNoise(withDynamic(ImuNoise::fromSampleVariance(var.head<3>(), var.tail<3>(), dt)));
+    const ImuNoise measured = ImuNoise::fromSampleVariance(var.head<3>(), var.tail<3>(), dt);
+    filter_.setNoise(withDynamic(measured), measured.gyro_white_rad_s_sqrt_hz);
   }
   rest_.clear();
   rest_.shrink_to_fit();

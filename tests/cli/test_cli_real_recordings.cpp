@@ -1,9 +1,9 @@
 // Real recordings from real IMUs (../shared/data/real, see its README: x-io NGIMU walks with the
 // publisher's results, an Xsens MTi static record), read as published. Skipped when the files are
 // absent; they must pass when present. Walks: x-io's own offline method closes to 82 mm (short) and
-// 421 mm (long, its README). The long walk must close within the publisher's figure (0.29 m reached);
-// the short walk, where it is not reached (0.20 m), within 1 % of its path: the spread of its closure
-// over the detector and filter settings tried is 0.20-0.24 m (docs/validation.md, "Real recordings").
+// 421 mm (long, its README). The long walk must close within the publisher's figure (0.37 m reached);
+// the short walk, where it is not reached (0.15 m), within 1 % of its path: the spread of its closure
+// over the detector and filter settings tried is 0.15-0.24 m (docs/validation.md, "Real recordings").
 // Smoothed and causal alike: both walks end in a rest, where the smoother cannot move the end.
 // Static record: >= 99 % still in one segment, <= 1 cm of drift.
 

@@ -1,0 +1,88 @@
+// The foot profile's long rests: a foot still for longer than any stance is planted, at zero rate, so
+// ZARU acts there (foot::kStanding_s) and the gyro bias is followed while the foot stands. ZUPT alone
+// cannot see the vertical gyro bias, and a MEMS bias moves after the start rest has measured it (x-io's
+// NGIMU: 0.1 deg/s in its first 13 s still).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "core/nav/earth.hpp"
+#include "core/nav/rotation.hpp"
+#include "core/nav/units.hpp"
+#include "core/pipeline/motion_profile.hpp"
+#include "core/pipeline/pipeline.hpp"
+
+using namespace sd;
+
+namespace {
+constexpr double kStep_rad_s = 0.02 * 3.14159265358979323846 / 180.0;  // the bias moves 0.02 deg/s
+constexpr double kStepAt_s = 6.0;                                         // after the 5 s capture
+constexpr double kDuration_s = 60.0;
+constexpr double kLat_rad = 45.0 * 3.14159265358979323846 / 180.0;
+
+// A still foot, flat and facing north at 45 deg latitude (it turns with the earth), 100 Hz, gyro white noise 0.002 rad/s and accelerometer 0.01 m/s^2 per sample; its
+// z gyro bias steps by kStep_rad_s at kStepAt_s.
+std::vector<ImuSample> standing() {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const Eigen::Vector3d earth_b = earthRateNed(std::sin(kLat_rad), std::cos(kLat_rad));  // body = NED
+  std::vector<ImuSample> v;
+  for (int k = 1; k * 0.01 <= kDuration_s + 1e-9; ++k) {
+    ImuSample s;
+    s.time_s = k * 0.01;
+    s.dt_s = 0.01;
+    s.gyro_rad_s = earth_b + Eigen::Vector3d(0.002 * n(rng), 0.002 * n(rng), 0.002 * n(rng));
+    if (s.time_s > kStepAt_s) s.gyro_rad_s.z() += kStep_rad_s;
+    s.accel_m_s2 = Eigen::Vector3d(0.01 * n(rng), 0.01 * n(rng), -9.80 + 0.01 * n(rng));
+    rateToIncrement(s);
+    v.push_back(s);
+  }
+  return v;
+}
+
+struct Standing {
+  double yaw_change_last_20_s_rad = 0.0;
+  double bias_z_error_rad_s = 0.0;  // estimated z bias less the true one, at the end
+};
+
+Standing stand(bool zaru) {
+  PipelineOptions o;
+  o.initial.lat_rad = kLat_rad;
+  o.aiding = AidingMode::Zupt;
+  applyMotionProfile(MotionProfile::Foot, o);
+  o.aiding_options.zaru = zaru;
+  Pipeline p(o);
+  std::vector<PipelineOutput> out;
+  for (const auto& s : standing())
+    for (const auto& x : p.push(s)) out.push_back(x);
+  for (const auto& x : p.finish()) out.push_back(x);
+  double yaw_at_40 = 0.0;
+  for (const auto& x : out)
+    if (x.nav.time_s <= kDuration_s - 20.0) yaw_at_40 = eulerFromDcm(x.nav.C_n_b).yaw_rad;
+  Standing r;
+  r.yaw_change_last_20_s_rad = wrapPi(eulerFromDcm(out.back().nav.C_n_b).yaw_rad - yaw_at_40);
+  r.bias_z_error_rad_s = out.back().gyro_bias_rad_s.z() - kStep_rad_s;
+  return r;
+}
+}  // namespace
+
+TEST(FootRest, AStandingFootIsAtZeroRateAndItsBiasIsFollowed) {
+  const Standing with = stand(true);
+  const Standing without = stand(false);
+  // Without ZARU only ZUPT's weak gyrocompassing (the earth rate's horizontal part, seen through the
+  // tilt) touches the z bias: the heading keeps most of the full step's 0.4 deg in 20 s (noise:
+  // 0.002 rad/s white over 20 s is 0.0005 deg).
+  EXPECT_GT(units::radToDeg(without.yaw_change_last_20_s_rad), 0.2);
+  EXPECT_GT(std::abs(without.bias_z_error_rad_s), 0.5 * kStep_rad_s);
+  // With it, the estimate follows the step: its error and the heading's drift are a fraction of it
+  // (the bias walk the filter allows sets how fast: sigma / sqrt(1800 s) per sqrt(s)).
+  EXPECT_LT(std::abs(with.bias_z_error_rad_s), 0.25 * kStep_rad_s) << with.bias_z_error_rad_s;
+  EXPECT_LT(std::abs(units::radToDeg(with.yaw_change_last_20_s_rad)), 0.1)
+      << units::radToDeg(with.yaw_change_last_20_s_rad);
+  std::printf("z bias error at the end: %.3g (ZARU) / %.3g (none) rad/s; heading drift in the last 20 s: "
+              "%.4f / %.4f deg\n", with.bias_z_error_rad_s, without.bias_z_error_rad_s,
+              units::radToDeg(with.yaw_change_last_20_s_rad), units::radToDeg(without.yaw_change_last_20_s_rad));
+}
