@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "core/nav/units.hpp"
+#include "core/pipeline/motion_profile.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "ui/calibrate_panel.hpp"
 #include "ui/main_window.hpp"
@@ -78,6 +79,11 @@ int main(int argc, char** argv) {
                                QStringLiteral("R,P,Y"));
   const QCommandLineOption aiding(QStringLiteral("aiding"), QStringLiteral("none, zupt or zupt+nhc"),
                                   QStringLiteral("MODE"));
+  const QCommandLineOption profile(QStringLiteral("profile"), QStringLiteral("motion profile: cart or foot"),
+                                   QStringLiteral("NAME"));
+  const QCommandLineOption mount(QStringLiteral("mount-rpy"),
+                                 QStringLiteral("the IMU's roll,pitch,yaw on the vehicle in deg (a z-up sensor: 180,0,0)"),
+                                 QStringLiteral("R,P,Y"));
   const QCommandLineOption dark(QStringLiteral("dark"), QStringLiteral("dark theme"));
   const QCommandLineOption simulate(QStringLiteral("simulate"),
                                     QStringLiteral("simulate a test-cart SCENARIO (e.g. rectangle, seed_push, mixed) "
@@ -94,7 +100,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption show_calibrate(
       QStringLiteral("show-calibrate"),
       QStringLiteral("bring the Calibrate tab to the front and capture the first still window once the file is processed"));
-  parser.addOptions({replay, shot, at, lla, rpy, aiding, dark, simulate, imu, seed, show_source, connect_port,
+  parser.addOptions({replay, shot, at, lla, rpy, aiding, profile, mount, dark, simulate, imu, seed, show_source, connect_port,
                      show_calibrate});
   parser.process(*app);  // answers --help / --version and exits
 
@@ -135,6 +141,15 @@ int main(int argc, char** argv) {
     else if (m == QStringLiteral("zupt")) window.panel()->setAiding(sd::AidingMode::Zupt);
     else if (m == QStringLiteral("zupt+nhc")) window.panel()->setAiding(sd::AidingMode::ZuptNhc);
     else return fail(QStringLiteral("--aiding: expected none, zupt or zupt+nhc, got '%1'").arg(m));
+  }
+  if (parser.isSet(profile)) {
+    const auto p = sd::motionProfileFromString(parser.value(profile).toStdString());
+    if (!p) return fail(QStringLiteral("--profile: expected cart or foot, got '%1'").arg(parser.value(profile)));
+    window.panel()->setProfile(*p);
+  }
+  if (parser.isSet(mount)) {
+    if (!triple(parser.value(mount), v)) return fail(QStringLiteral("--mount-rpy: expected R,P,Y"));
+    window.panel()->setMount(v[0], v[1], v[2]);
   }
   if (parser.isSet(dark)) window.setDark(true);
   if (parser.isSet(at)) {

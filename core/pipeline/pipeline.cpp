@@ -108,24 +108,25 @@ void Pipeline::levelFromRest() {
   // Gravity's direction as the initial attitude expects it (f_b = C_b_n (0, 0, -g)) against the rest's.
   const Eigen::Vector3d expected = -options_.initial.C_n_b.transpose().col(2);
   r.tilt_vs_initial_rad = std::acos(std::clamp(expected.dot(r.mean_f_b_m_s2.normalized()), -1.0, 1.0));
-  r.attitude = eulerFromDcm(options_.initial.C_n_b);
+  // Reported as the user reads attitudes: the vehicle's (with a mount); options_.initial is the IMU's.
+  r.attitude = eulerFromDcm(vehicleNav(options_.initial).C_n_b);
   if (!options_.level_from_rest || rest_.size() < 2) return;
   AlignmentOptions ao;
   ao.lat_rad = options_.initial.lat_rad;
   ao.height_m = options_.initial.height_m;
-  ao.user_yaw_rad = r.attitude.yaw_rad;
+  ao.user_yaw_rad = eulerFromDcm(options_.initial.C_n_b).yaw_rad;
   ao.gyrocompass = !options_.user_yaw;
   const AlignmentResult a = alignWindow(rest_, 0, rest_.size(), ao);
   r.levelled = a.level_ok;
   r.levelling = a.verdict;
-  r.attitude = a.euler;
   options_.initial.setAttitude(a.euler);
   // No sample has been processed yet (outputs are held during the rest): restart from the level state.
   NavState start = strapdown_.state();
   start.setAttitude(a.euler);
   strapdown_.setState(start);
-  out_.nav = strapdown_.state();
+  out_.nav = vehicleNav(strapdown_.state());
   initial_out_.nav = out_.nav;
+  r.attitude = eulerFromDcm(out_.nav.C_n_b);
   if (a.level_ok && options_.aiding != AidingMode::None) {
     // The levelled tilt is as good as the accelerometer bias: tell the filter so (its noise part is
     // the mean's standard error). Without it the first turns split a tilt/bias error by their priors;

@@ -68,3 +68,39 @@ TEST(PipelineMount, AttitudeOutIsTheVehiclesExactly) {
   const Worst untold = run(mount, Eigen::Matrix3d::Identity(), {});
   EXPECT_GT(untold.attitude_rad, units::degToRad(10.0));
 }
+
+TEST(PipelineMount, TheLevelledStartIsSaidAsTheVehicles) {
+  // Levelling measures the IMU's tilt; with a mount the first output and the rest report must say
+  // the vehicle's, as every later output does. Before, both said the IMU's: roll -163.9 deg on a
+  // z-up shoe sensor mounted 180,0,0, whose vehicle roll was 16.1 (x-io short walk).
+  std::string error;
+  const auto scenario = sim::makeScenario("mixed", {}, error);
+  const EulerAngles mount{units::degToRad(180.0), units::degToRad(2.0), units::degToRad(5.0)};
+  sim::SimOptions so;
+  so.mount = mount;
+  sim::Simulator simulator(*scenario, *sim::imuPreset("ideal"), 1, so);
+  PipelineOptions po;
+  po.initial = simulator.initialTruth().nav;
+  po.mount = mount;
+  po.level_from_rest = true;
+  po.detector_from_rest = false;
+  Pipeline pipeline(po);
+  sim::SimSample s;
+  std::vector<PipelineOutput> out;
+  while (simulator.next(s))
+    for (const auto& o : pipeline.push(s.imu)) out.push_back(o);
+  for (const auto& o : pipeline.finish()) out.push_back(o);
+  ASSERT_TRUE(pipeline.restReport().levelled) << pipeline.restReport().levelling;
+  const EulerAngles truth = eulerFromDcm(simulator.initialTruth().nav.C_n_b);
+  const EulerAngles first = eulerFromDcm(pipeline.initialOutput().nav.C_n_b);
+  const EulerAngles said = pipeline.restReport().attitude;
+  // An ideal unit levels to the truth's tilt (0.01 deg covers the earth-rate and integration terms).
+  EXPECT_NEAR(units::radToDeg(wrapPi(first.roll_rad - truth.roll_rad)), 0.0, 0.01);
+  EXPECT_NEAR(units::radToDeg(first.pitch_rad - truth.pitch_rad), 0.0, 0.01);
+  EXPECT_NEAR(wrapPi(said.roll_rad - first.roll_rad), 0.0, 1e-9);
+  EXPECT_NEAR(said.pitch_rad - first.pitch_rad, 0.0, 1e-9);
+  // And the next output continues from it: no 180 deg step after the first row.
+  ASSERT_FALSE(out.empty());
+  EXPECT_LT(rotationVectorFromDcm(out.front().nav.C_n_b * pipeline.initialOutput().nav.C_n_b.transpose()).norm(),
+            units::degToRad(0.1));
+}
