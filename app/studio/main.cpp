@@ -81,9 +81,10 @@ int main(int argc, char** argv) {
                                   QStringLiteral("MODE"));
   const QCommandLineOption profile(QStringLiteral("profile"), QStringLiteral("motion profile: cart or foot"),
                                    QStringLiteral("NAME"));
-  const QCommandLineOption mount(QStringLiteral("mount-rpy"),
-                                 QStringLiteral("the IMU's roll,pitch,yaw on the vehicle in deg (a z-up sensor: 180,0,0)"),
-                                 QStringLiteral("R,P,Y"));
+  const QCommandLineOption mount(
+      QStringLiteral("mount-rpy"),
+      QStringLiteral("the IMU's roll,pitch,yaw on the vehicle in deg (a z-up sensor: 180,0,0)"),
+      QStringLiteral("R,P,Y"));
   const QCommandLineOption dark(QStringLiteral("dark"), QStringLiteral("dark theme"));
   const QCommandLineOption simulate(QStringLiteral("simulate"),
                                     QStringLiteral("simulate a test-cart SCENARIO (e.g. rectangle, seed_push, mixed) "
@@ -100,8 +101,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption show_calibrate(
       QStringLiteral("show-calibrate"),
       QStringLiteral("bring the Calibrate tab to the front and capture the first still window once the file is processed"));
-  parser.addOptions({replay, shot, at, lla, rpy, aiding, profile, mount, dark, simulate, imu, seed, show_source, connect_port,
-                     show_calibrate});
+  parser.addOptions({replay, shot, at, lla, rpy, aiding, profile, mount, dark, simulate, imu, seed,
+                     show_source, connect_port, show_calibrate});
   parser.process(*app);  // answers --help / --version and exits
 
   QString file = parser.value(replay);
@@ -144,7 +145,8 @@ int main(int argc, char** argv) {
   }
   if (parser.isSet(profile)) {
     const auto p = sd::motionProfileFromString(parser.value(profile).toStdString());
-    if (!p) return fail(QStringLiteral("--profile: expected cart or foot, got '%1'").arg(parser.value(profile)));
+    if (!p)
+      return fail(QStringLiteral("--profile: expected cart or foot, got '%1'").arg(parser.value(profile)));
     window.panel()->setProfile(*p);
   }
   if (parser.isSet(mount)) {

@@ -137,9 +137,12 @@ void ErrorStateFilter::levelledTiltPrior(const Eigen::Matrix3d& C_n_b, double gr
   record_.P_post = P_;
 }
 
-void ErrorStateFilter::setNoise(const ImuNoise& noise) { setNoise(noise, noise.gyro_white_rad_s_sqrt_hz); }
+void ErrorStateFilter::setNoise(const ImuNoise& noise) {
+  setNoise(noise, noise.gyro_white_rad_s_sqrt_hz);
+}
 
-void ErrorStateFilter::setNoise(const ImuNoise& noise, const Eigen::Vector3d& still_gyro_white_rad_s_sqrt_hz) {
+void ErrorStateFilter::setNoise(const ImuNoise& noise,
+                                const Eigen::Vector3d& still_gyro_white_rad_s_sqrt_hz) {
   still_gyro_white_rad_s_sqrt_hz_ = still_gyro_white_rad_s_sqrt_hz;
   if (noise.gyro_scale_misalignment != noise_.gyro_scale_misalignment) {
     resetScalePrior(P_, noise.gyro_scale_misalignment);
@@ -358,17 +361,18 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
     // H); not the swing errors a foot's time update adds, which a still foot does not have.
     const Eigen::Vector3d rate = acc_dtheta_b_ / acc_dt_s_;
     const Eigen::Vector3d expected = nav.C_n_b.transpose() * earth.omega_ie_n;
-    const Eigen::Vector3d n = still_gyro_white_rad_s_sqrt_hz_;
-    const Eigen::Vector3d r = n.cwiseAbs2() / acc_dt_s_ + Eigen::Vector3d::Constant(options_.zaru_floor_rad_s * options_.zaru_floor_rad_s);
+    const double floor2 = options_.zaru_floor_rad_s * options_.zaru_floor_rad_s;
+    const Eigen::Vector3d r =
+        still_gyro_white_rad_s_sqrt_hz_.cwiseAbs2() / acc_dt_s_ + Eigen::Vector3d::Constant(floor2);
     // Stops called at once (the cart's) come from the residual detector, which tested this very
     // residual over its window; a stop after zaru_after_s comes from a stance detector that allows
     // motion, so its rate is tested here.
     if (options_.zaru_after_s <= 0.0 || zaruGatePasses(rate - expected, r)) {
       for (int i = 0; i < 3; ++i) {
-      // The x/y rates see heading only through correlations that the held ZUPT/NHC updates leave
-      // one-sided: let them move it and a 1.5 s stop turned the heading by up to 2.7 deg (rectangle,
-      // seed 16). The z rate keeps its heading correction: heading error is the z bias integrated
-      // since the last stop.
+        // The x/y rates see heading only through correlations that the held ZUPT/NHC updates leave
+        // one-sided: let them move it and a 1.5 s stop turned the heading by up to 2.7 deg (rectangle,
+        // seed 16). The z rate keeps its heading correction: heading error is the z bias integrated
+        // since the last stop.
         scalarUpdate(unitRow(kGyroBias + i), rate(i) - expected(i), r(i), i < 2 ? &headingHeld() : nullptr);
       }
       measured = true;
@@ -409,16 +413,14 @@ void ErrorStateFilter::measure(NavState& nav, const EpochEarth& earth) {
   record_.P_post = P_;
 }
 
-bool ErrorStateFilter::zaruGatePasses(const Eigen::Vector3d& residual_rad_s, const Eigen::Vector3d& r) {
+bool ErrorStateFilter::zaruGatePasses(const Eigen::Vector3d& residual_rad_s, const Eigen::Vector3d& r) const {
   // A "stop" that still turns (a foot shuffling in place, which a stance detector allows) is not at
   // zero rate: the residual left after the bias estimate must fit the still noise and the bias's
   // uncertainty, or the stop gets no ZARU (it keeps its ZUPT).
   const Eigen::Vector3d e = residual_rad_s - dx_.segment<3>(kGyroBias);
   Eigen::Matrix3d s = P_.block<3, 3>(kGyroBias, kGyroBias);
   s.diagonal() += r;
-  if (e.dot(s.ldlt().solve(e)) < options_.zupt_gate_chi2) return true;
-  ++rejected_zarus_;
-  return false;
+  return e.dot(s.ldlt().solve(e)) < options_.zupt_gate_chi2;
 }
 
 Eigen::Matrix3d ErrorStateFilter::stillAccelResidualCov(const NavState& nav, double gravity_m_s2, double dt_s) const {

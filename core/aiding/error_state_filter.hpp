@@ -79,8 +79,9 @@ struct AidingOptions {
   double height_sigma_m = 0.01;
   // ZARU noise: the gyro white noise over the epoch plus this floor for unmodelled motion.
   double zaru_floor_rad_s = 1e-5;
-  // Innovation gate for ZUPT, and for ZARU on the rate residual (3-dof chi-square): a "stop" whose velocity the filter cannot explain
-  // (a detector false alarm mid-push) is rejected instead of wrecking attitude and biases.
+  // Innovation gate for ZUPT, and for ZARU on the rate residual (3-dof chi-square): a "stop" whose
+  // velocity the filter cannot explain (a detector false alarm mid-push) is rejected instead of
+  // wrecking attitude and biases.
   double zupt_gate_chi2 = 21.1;  // chi2(3) 99.99 %
   double covariance_interval_s = 0.02;  // 0: every sample
   // The IMU's pitch and yaw on the vehicle as two more error states (`--mount-rpy auto`), observed
@@ -181,7 +182,6 @@ class ErrorStateFilter {
   Eigen::Matrix3d stillAccelResidualCov(const NavState& nav, double gravity_m_s2, double dt_s) const;
   Eigen::Matrix3d stillGyroResidualCov(double dt_s) const;
   std::uint64_t rejectedZupts() const { return rejected_zupts_; }
-  std::uint64_t rejectedZarus() const { return rejected_zarus_; }  // stops still turning (zaruGatePasses)
 
  private:
   void beginEpoch();
@@ -195,8 +195,8 @@ class ErrorStateFilter {
                        const ErrorVector* gain_mask);
   void inject(NavState& nav, const EpochEarth& earth);
 
-  // Whether a stop's rate residual fits a still sensor (ZARU's gate); counts the rejections.
-  bool zaruGatePasses(const Eigen::Vector3d& residual_rad_s, const Eigen::Vector3d& r);
+  // Whether a stop's rate residual fits a still sensor (ZARU's gate).
+  bool zaruGatePasses(const Eigen::Vector3d& residual_rad_s, const Eigen::Vector3d& r) const;
 
   AidingOptions options_;
   ImuNoise noise_;
@@ -211,7 +211,6 @@ class ErrorStateFilter {
   FilterRecord record_;
   bool corrected_ = false;
   std::uint64_t rejected_zupts_ = 0;
-  std::uint64_t rejected_zarus_ = 0;
   double stop_time_s_ = 0.0;  // time since the current run of ZUPT epochs began
 
   // Mount: C_v_b and, when estimated, the error mu = (pitch, yaw) about the vehicle's y and z axes

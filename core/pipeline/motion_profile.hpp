@@ -21,10 +21,11 @@
 //      GLRT's motion allowances (added to the rest's noise); the threshold gamma is the chi-square
 //      quantile of a stated false-alarm rate (1e-3 per window). Enter at 0.8 gamma, leave above gamma,
 //      hold 0.04 s (below half the shortest stance). ZUPT noise per axis v_s / sqrt(3) (the rolling
-//      speed spread over three axes), no creeping onset (a foot lands, it does not creep). ZARU only after
-//      1 s still (kStanding_s, longer than any stance): a rolling foot is not at zero rate, a planted
-//      one is, and a long rest is where the gyro bias can be followed (NGIMU: 0.1 deg/s in 10 s). Filter noise: the rest's white noise plus what a swing adds
-//      that the filter does not model: accelerometer scale and cross-axis errors of ~1 % on a swing's
+//      speed spread over three axes), no creeping onset (a foot lands, it does not creep). ZARU only
+//      after 1 s still (kStanding_s, longer than any stance): a rolling foot is not at zero rate, a
+//      planted one is, and a long rest is where the gyro bias can be followed (x-io's NGIMU: 0.04-0.07
+//      deg/s along gravity over its first 13 s still). Filter noise: the rest's white noise plus what a swing
+//      adds that the filter does not model: accelerometer scale and cross-axis errors of ~1 % on a swing's
 //      ~20 m/s^2 RMS (0.2 m/s^2, correlated over a 0.5 s swing: 0.14 m/s^2/sqrt(Hz)) and gyro errors of
 //      ~0.5 % on ~5 rad/s (0.025 rad/s over 0.5 s: 0.018 rad/s/sqrt(Hz)).
 

@@ -328,11 +328,13 @@ void Pipeline::drain(bool all) {
     // ZUPT only when this sample and the look-ahead after it are still: up to the first sample
     // lookahead_s_ later (everything held, when none is that late). Not the whole queue: a start rest
     // drains at once with the motion that ended it queued behind, and its still samples get ZUPT.
-    const auto horizon = std::lower_bound(lookahead_.begin(), lookahead_.end(), p.raw.time_s + lookahead_s_,
-                                          [](const Pending& q, double t) { return q.raw.time_s < t; });
-    const bool clear_ahead = moving_times_s_.empty() ||
-                             (horizon != lookahead_.end() && moving_times_s_.front() > horizon->raw.time_s);
-    process(p, p.stationary && clear_ahead);
+    bool zupt = p.stationary;
+    if (zupt && !moving_times_s_.empty()) {
+      const auto horizon = std::lower_bound(lookahead_.begin(), lookahead_.end(), p.raw.time_s + lookahead_s_,
+                                            [](const Pending& q, double t) { return q.raw.time_s < t; });
+      zupt = horizon != lookahead_.end() && moving_times_s_.front() > horizon->raw.time_s;
+    }
+    process(p, zupt);
     lookahead_.pop_front();
   }
 }

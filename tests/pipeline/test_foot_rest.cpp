@@ -19,13 +19,18 @@ using namespace sd;
 
 namespace {
 constexpr double kStep_rad_s = 0.02 * 3.14159265358979323846 / 180.0;  // the bias moves 0.02 deg/s
-constexpr double kStepAt_s = 6.0;                                         // after the 5 s capture
+constexpr double kStepAt_s = 6.0;                                      // after the 5 s capture
 constexpr double kDuration_s = 60.0;
 constexpr double kLat_rad = 45.0 * 3.14159265358979323846 / 180.0;
 
-// A still foot, flat and facing north at 45 deg latitude (it turns with the earth), 100 Hz, gyro white noise 0.002 rad/s and accelerometer 0.01 m/s^2 per sample; its
-// z gyro bias steps by kStep_rad_s at kStepAt_s.
-std::vector<ImuSample> standing() {
+// A shuffle: the standing foot turns about the vertical at 2 deg/s for 2 s, slow enough for the
+// stance detector's rolling allowance (0.3 rad/s) to call it still.
+constexpr double kShuffleFrom_s = 20.0, kShuffleTo_s = 22.0;
+constexpr double kShuffle_rad_s = 2.0 * 3.14159265358979323846 / 180.0;
+
+// A still foot, flat and facing north at 45 deg latitude (it turns with the earth), 100 Hz, gyro white noise
+// 0.002 rad/s and accelerometer 0.01 m/s^2 per sample; its z gyro bias steps by kStep_rad_s at kStepAt_s.
+std::vector<ImuSample> standing(bool shuffle = false) {
   std::mt19937 rng(5);
   std::normal_distribution<double> n(0.0, 1.0);
   const Eigen::Vector3d earth_b = earthRateNed(std::sin(kLat_rad), std::cos(kLat_rad));  // body = NED
@@ -36,6 +41,7 @@ std::vector<ImuSample> standing() {
     s.dt_s = 0.01;
     s.gyro_rad_s = earth_b + Eigen::Vector3d(0.002 * n(rng), 0.002 * n(rng), 0.002 * n(rng));
     if (s.time_s > kStepAt_s) s.gyro_rad_s.z() += kStep_rad_s;
+    if (shuffle && s.time_s > kShuffleFrom_s && s.time_s <= kShuffleTo_s) s.gyro_rad_s.z() += kShuffle_rad_s;
     s.accel_m_s2 = Eigen::Vector3d(0.01 * n(rng), 0.01 * n(rng), -9.80 + 0.01 * n(rng));
     rateToIncrement(s);
     v.push_back(s);
@@ -45,10 +51,11 @@ std::vector<ImuSample> standing() {
 
 struct Standing {
   double yaw_change_last_20_s_rad = 0.0;
-  double bias_z_error_rad_s = 0.0;  // estimated z bias less the true one, at the end
+  double yaw_change_over_shuffle_rad = 0.0;  // from 1 s before it to 1 s after
+  double bias_z_error_rad_s = 0.0;           // estimated z bias less the true one, at the end
 };
 
-Standing stand(bool zaru) {
+Standing stand(bool zaru, bool shuffle = false) {
   PipelineOptions o;
   o.initial.lat_rad = kLat_rad;
   o.aiding = AidingMode::Zupt;
@@ -56,13 +63,18 @@ Standing stand(bool zaru) {
   o.aiding_options.zaru = zaru;
   Pipeline p(o);
   std::vector<PipelineOutput> out;
-  for (const auto& s : standing())
+  for (const auto& s : standing(shuffle))
     for (const auto& x : p.push(s)) out.push_back(x);
   for (const auto& x : p.finish()) out.push_back(x);
-  double yaw_at_40 = 0.0;
-  for (const auto& x : out)
-    if (x.nav.time_s <= kDuration_s - 20.0) yaw_at_40 = eulerFromDcm(x.nav.C_n_b).yaw_rad;
+  double yaw_at_40 = 0.0, yaw_before = 0.0, yaw_after = 0.0;
+  for (const auto& x : out) {
+    const double yaw = eulerFromDcm(x.nav.C_n_b).yaw_rad;
+    if (x.nav.time_s <= kDuration_s - 20.0) yaw_at_40 = yaw;
+    if (x.nav.time_s <= kShuffleFrom_s - 1.0) yaw_before = yaw;
+    if (x.nav.time_s <= kShuffleTo_s + 1.0) yaw_after = yaw;
+  }
   Standing r;
+  r.yaw_change_over_shuffle_rad = wrapPi(yaw_after - yaw_before);
   r.yaw_change_last_20_s_rad = wrapPi(eulerFromDcm(out.back().nav.C_n_b).yaw_rad - yaw_at_40);
   r.bias_z_error_rad_s = out.back().gyro_bias_rad_s.z() - kStep_rad_s;
   return r;
@@ -82,7 +94,20 @@ TEST(FootRest, AStandingFootIsAtZeroRateAndItsBiasIsFollowed) {
   EXPECT_LT(std::abs(with.bias_z_error_rad_s), 0.25 * kStep_rad_s) << with.bias_z_error_rad_s;
   EXPECT_LT(std::abs(units::radToDeg(with.yaw_change_last_20_s_rad)), 0.1)
       << units::radToDeg(with.yaw_change_last_20_s_rad);
-  std::printf("z bias error at the end: %.3g (ZARU) / %.3g (none) rad/s; heading drift in the last 20 s: "
-              "%.4f / %.4f deg\n", with.bias_z_error_rad_s, without.bias_z_error_rad_s,
-              units::radToDeg(with.yaw_change_last_20_s_rad), units::radToDeg(without.yaw_change_last_20_s_rad));
+  std::printf(
+      "z bias error at the end: %.3g (ZARU) / %.3g (none) rad/s; heading drift in the last 20 s: "
+      "%.4f / %.4f deg\n",
+      with.bias_z_error_rad_s, without.bias_z_error_rad_s, units::radToDeg(with.yaw_change_last_20_s_rad),
+      units::radToDeg(without.yaw_change_last_20_s_rad));
+}
+
+TEST(FootRest, AFootShufflingInPlaceIsNotTakenForBias) {
+  // The stance detector calls a slow turn on the spot still; ZARU's gate on the rate residual must
+  // not: the heading follows the 4 deg turn (bias step drift over the 4 s window: 0.08 deg; noise
+  // far less), and the bias estimate keeps to the step it had learned.
+  const Standing r = stand(true, true);
+  std::printf("shuffle of 4 deg: heading turned %.3f deg, z bias error at the end %.3g rad/s\n",
+              units::radToDeg(r.yaw_change_over_shuffle_rad), r.bias_z_error_rad_s);
+  EXPECT_NEAR(units::radToDeg(r.yaw_change_over_shuffle_rad), 4.0, 0.15);
+  EXPECT_LT(std::abs(r.bias_z_error_rad_s), 0.25 * kStep_rad_s) << r.bias_z_error_rad_s;
 }

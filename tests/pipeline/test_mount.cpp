@@ -20,19 +20,28 @@ struct Worst {
   double position_m = 0.0;
 };
 
-// Pure INS on the mixed scenario (pushes, arcs, a ramp, tilts, a pitch loop) with an ideal unit.
-Worst run(const EulerAngles& sim_mount, const Eigen::Matrix3d& C_s_b, const EulerAngles& told) {
+// The mixed scenario (pushes, arcs, a ramp, tilts, a pitch loop) with an ideal unit mounted `sim_mount`
+// on the cart and reporting in `C_s_b`.
+sim::Simulator mixedIdeal(const EulerAngles& sim_mount, const Eigen::Matrix3d& C_s_b) {
   std::string error;
-  const auto scenario = sim::makeScenario("mixed", {}, error);
   sim::SimOptions so;
   so.mount = sim_mount;
   so.C_s_b = C_s_b;
-  sim::Simulator simulator(*scenario, *sim::imuPreset("ideal"), 1, so);
+  return sim::Simulator(*sim::makeScenario("mixed", {}, error), *sim::imuPreset("ideal"), 1, so);
+}
+
+// Started at the truth (the vehicle's attitude), told the mount `told`, pure INS.
+PipelineOptions fromTruth(const sim::Simulator& simulator, const EulerAngles& told) {
   PipelineOptions po;
   po.initial = simulator.initialTruth().nav;
   po.mount = told;
   po.detector_from_rest = false;
-  Pipeline pipeline(po);
+  return po;
+}
+
+Worst run(const EulerAngles& sim_mount, const Eigen::Matrix3d& C_s_b, const EulerAngles& told) {
+  sim::Simulator simulator = mixedIdeal(sim_mount, C_s_b);
+  Pipeline pipeline(fromTruth(simulator, told));
   Worst w;
   sim::SimSample s;
   std::vector<sim::TruthSample> truth;
@@ -73,17 +82,10 @@ TEST(PipelineMount, TheLevelledStartIsSaidAsTheVehicles) {
   // Levelling measures the IMU's tilt; with a mount the first output and the rest report must say
   // the vehicle's, as every later output does. Before, both said the IMU's: roll -163.9 deg on a
   // z-up shoe sensor mounted 180,0,0, whose vehicle roll was 16.1 (x-io short walk).
-  std::string error;
-  const auto scenario = sim::makeScenario("mixed", {}, error);
   const EulerAngles mount{units::degToRad(180.0), units::degToRad(2.0), units::degToRad(5.0)};
-  sim::SimOptions so;
-  so.mount = mount;
-  sim::Simulator simulator(*scenario, *sim::imuPreset("ideal"), 1, so);
-  PipelineOptions po;
-  po.initial = simulator.initialTruth().nav;
-  po.mount = mount;
+  sim::Simulator simulator = mixedIdeal(mount, Eigen::Matrix3d::Identity());
+  PipelineOptions po = fromTruth(simulator, mount);
   po.level_from_rest = true;
-  po.detector_from_rest = false;
   Pipeline pipeline(po);
   sim::SimSample s;
   std::vector<PipelineOutput> out;
@@ -101,6 +103,7 @@ TEST(PipelineMount, TheLevelledStartIsSaidAsTheVehicles) {
   EXPECT_NEAR(said.pitch_rad - first.pitch_rad, 0.0, 1e-9);
   // And the next output continues from it: no 180 deg step after the first row.
   ASSERT_FALSE(out.empty());
-  EXPECT_LT(rotationVectorFromDcm(out.front().nav.C_n_b * pipeline.initialOutput().nav.C_n_b.transpose()).norm(),
-            units::degToRad(0.1));
+  EXPECT_LT(
+      rotationVectorFromDcm(out.front().nav.C_n_b * pipeline.initialOutput().nav.C_n_b.transpose()).norm(),
+      units::degToRad(0.1));
 }
