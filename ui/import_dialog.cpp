@@ -9,9 +9,13 @@
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include "core/nav/axes_map.hpp"
+#include "ui/window_terms.hpp"
 
 namespace sd::ui {
 
@@ -74,7 +78,7 @@ QStringList ImportDialog::roles() {
           QStringLiteral("accel z"), QStringLiteral("temperature")};
 }
 
-ImportDialog::ImportDialog(const QString& path, const ImportPreview& preview, QWidget* parent)
+ImportDialog::ImportDialog(const QString& path, const ImportPreview& preview, const QString& axes, QWidget* parent)
     : QDialog(parent), preview_(preview) {
   setWindowTitle(QStringLiteral("Import %1").arg(QFileInfo(path).fileName()));
   setObjectName(QStringLiteral("ImportDialog"));
@@ -130,14 +134,28 @@ ImportDialog::ImportDialog(const QString& path, const ImportPreview& preview, QW
   form->addRow(QStringLiteral("Rate unit"), gyro_unit_);
   form->addRow(QStringLiteral("Acceleration unit"), accel_unit_);
   form->addRow(QStringLiteral("Sample rate"), rate_);
-  const QString axes =
+  const QString gravity =
       preview.gravity_axis.empty()
           ? QStringLiteral("not known (no full set of acceleration columns)")
           : QStringLiteral("gravity along %1 of the sensor at the start%2")
                 .arg(QString::fromStdString(preview.gravity_axis))
                 .arg(preview.gravity_axis == "+z" ? QStringLiteral(" (a z-up sensor: the body frame is z down)")
                                                   : QString());
-  form->addRow(QStringLiteral("Axes"), new QLabel(axes));
+  form->addRow(QStringLiteral("Gravity"), new QLabel(gravity));
+  // The body frame is forward-right-down: the axes that read the start's gravity as down, unless the
+  // Settings' axes already do (they may also fix the heading axis the suggestion cannot know).
+  axes_ = new QLineEdit(axes);
+  axes_->setPlaceholderText(QStringLiteral("x,y,z: the sensor's axes are the body's"));
+  axes_->setToolTip(QStringLiteral("body forward, right, down as sensor axes with signs"));
+  if (preview.gravity_axis.size() == 2) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    f(preview.gravity_axis[1] - 'x') = preview.gravity_axis[0] == '+' ? 1.0 : -1.0;
+    std::string error;
+    const auto current = parseAxesSpec(axes.isEmpty() ? std::string("x,y,z") : axes.toStdString(), error);
+    if (!current || !((*current * f).z() < 0.0)) axes_->setText(QString::fromStdString(axesSpecString(axesForGravity(f))));
+  }
+  connect(axes_, &QLineEdit::textChanged, this, &ImportDialog::updateCheck);
+  form->addRow(QStringLiteral("Sensor axes"), axes_);
   layout->addLayout(form);
   check_ = new QLabel;
   check_->setWordWrap(true);
@@ -173,6 +191,8 @@ ReaderOptions ImportDialog::options() const {
   bool has_time = false;
   for (const auto& c : cols) has_time |= c.quantity == Quantity::Time;
   if (has_time && std::abs(o.sample_rate_hz - preview_.stamp_rate_hz) < 1e-9) o.sample_rate_hz = 0.0;
+  // Always said, "x,y,z" for none: the dialog's choice replaces the Settings' axes.
+  o.axes = axes_->text().trimmed().isEmpty() ? std::string("x,y,z") : axes_->text().trimmed().toStdString();
   return o;
 }
 
@@ -197,6 +217,10 @@ void ImportDialog::updateCheck() {
   if (time == 0 && !(rate_->value() > 0.0))
     missing << (counter > 0 ? QStringLiteral("a sample rate (a counter is not a time)")
                             : QStringLiteral("a time column or a sample rate"));
+  std::string axes_error;
+  const std::string spec = axes_->text().trimmed().toStdString();
+  if (!spec.empty() && !parseAxesSpec(spec, axes_error))
+    missing << QStringLiteral("sensor axes that are a rotation (%1)").arg(ui::inWindowTerms(QString::fromStdString(axes_error)));
   if (auto* ok = findChild<QDialogButtonBox*>()) ok->button(QDialogButtonBox::Ok)->setEnabled(missing.isEmpty());
   check_->setText(missing.isEmpty() ? QStringLiteral("Ready to read.")
                                     : QStringLiteral("Still needed: ") + missing.join(QStringLiteral("; ")) + QLatin1Char('.'));

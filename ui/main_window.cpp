@@ -185,7 +185,7 @@ void MainWindow::openFile(const QString& path) {
   // the operator sees what was detected and says what is missing, instead of a failed run.
   const ImportPreview preview = previewImport(path.toStdString(), ReaderOptions{});
   if (preview.needs_mapping && preview.format == "csv" && !preview.columns.empty()) {
-    auto* dialog = new ImportDialog(path, preview, this);
+    auto* dialog = new ImportDialog(path, preview, panel_->axesSpec(), this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &QDialog::accepted, this, [this, path, dialog] { openFileWith(path, dialog->options()); });
     dialog->open();
@@ -196,6 +196,8 @@ void MainWindow::openFile(const QString& path) {
 
 void MainWindow::openFileWith(const QString& path, const ReaderOptions& reader) {
   reader_options_ = reader;
+  if (!reader.axes.empty()) panel_->setAxesSpec(QString::fromStdString(reader.axes));  // the preview's choice
+  reader_options_.axes.clear();  // Settings hold the axes from here on
   stopLive();
   follow_job_ = 0;
   if (path != path_) {
@@ -228,10 +230,20 @@ void MainWindow::openFileWith(const QString& path, const ReaderOptions& reader) 
     }
   }
   path_ = path;
+  const bool run = isRunFolder(path.toStdString());
+  panel_->setAxesApplies(!run, run ? QStringLiteral("a recorded run's samples are in body axes already (the source "
+                                                    "applied its axes when it recorded them)")
+                                   : QString());
   axis_->showAll();
   if (persist_) QSettings().setValue(QStringLiteral("window/last_file"), path);
   rerun();
   offerRunRecovery(this, path, [this, path] { openFile(path); });
+}
+
+ReaderOptions MainWindow::readerOptions() const {
+  ReaderOptions o = reader_options_;
+  if (!isRunFolder(path_.toStdString())) o.axes = panel_->axesSpec().toStdString();
+  return o;
 }
 
 QString MainWindow::lastFile() const { return QSettings().value(QStringLiteral("window/last_file")).toString(); }
@@ -251,7 +263,8 @@ void MainWindow::rerun() {
   live_samples_shown_ = false;
   RunRequest r;
   r.path = path_;
-  r.reader = reader_options_;
+  r.reader = readerOptions();
+  samples_axes_ = QString::fromStdString(r.reader.axes);
   r.options = *options;
   r.limit_s = limit_s_;
   file_job_ = reprocessor_->submit(r);

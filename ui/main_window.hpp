@@ -67,8 +67,9 @@ class MainWindow : public QMainWindow {
   // (ui/import_dialog.hpp); the file is read once the operator confirms it.
   void openFile(const QString& path);
   void openFileWith(const QString& path, const ReaderOptions& reader);
-  // How the current file is read (format, columns, units, sample rate): the import preview's choice.
-  const ReaderOptions& readerOptions() const { return reader_options_; }
+  // How the current file is read: format, columns, units and sample rate as the import preview chose,
+  // the sensor axes from Settings (not for a run folder: its samples were recorded in body axes).
+  ReaderOptions readerOptions() const;
   const QString& currentFile() const { return path_; }
   QString lastFile() const;
   // Process only the first `seconds` of data (screenshots); infinity for all.
@@ -215,6 +216,7 @@ class MainWindow : public QMainWindow {
   ReaderOptions reader_options_;
   double limit_s_;
   std::optional<PipelineOptions> last_options_;
+  QString samples_axes_;  // the sensor axes the shown samples were read with (for exports)
   TimeAxis* axis_;
   SessionModel* session_;
   Reprocessor* reprocessor_;

@@ -236,6 +236,7 @@ RunExportRequest MainWindow::exportRequest(bool visible_only, const QString& csv
   r.samples = sessionSamples();
   r.annotations = annotations_->items();
   r.source = live_samples_shown_ ? live_source_ : path_;
+  r.axes = samples_axes_;
   if (live_samples_shown_) r.run_dir = last_run_dir_;
   else if (isRunFolder(path_.toStdString())) r.run_dir = path_;
   return r;

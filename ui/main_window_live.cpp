@@ -72,6 +72,9 @@ void MainWindow::startLive(const live::SessionRequest& request, Source mode) {
   live_samples_ = SampleLog::create();
   live_samples_shown_ = mode == Source::Serial;
   source_mode_ = mode;
+  samples_axes_ = QString::fromStdString(request.kind == live::SessionRequest::Kind::Text     ? request.text.axes
+                                         : request.kind == live::SessionRequest::Kind::Replay ? request.reader.axes
+                                                                                             : std::string());
   replay_finished_ = false;
   live_->start(request);
   source_panel_->setState(mode == Source::Serial ? live::LinkState::Connecting : live::LinkState::Replaying);
@@ -91,6 +94,7 @@ void MainWindow::connectSerial() {
   if (source_panel_->textProtocol()) {
     r.kind = live::SessionRequest::Kind::Text;
     r.text = source_panel_->text();
+    r.text.axes = panel_->axesSpec().toStdString();  // Settings' sensor axes, applied by the source
     const TextStreamDecoder check(live::textDecoderOptions(r.text));
     if (!check.ok()) {
       statusBar()->showMessage(inWindowTerms(QString::fromStdString(check.error())), 8000);
@@ -239,6 +243,7 @@ void MainWindow::playReplay() {
   live::SessionRequest r;
   r.kind = live::SessionRequest::Kind::Replay;
   r.path = path_.toStdString();
+  r.reader = readerOptions();
   r.speed = source_panel_->speed();
   r.pipeline = *options;
   live_source_ = QFileInfo(path_).fileName();
@@ -337,6 +342,7 @@ void MainWindow::rerunLive(const PipelineOptions& options) {
     live::SessionRequest r;
     r.kind = live::SessionRequest::Kind::Replay;
     r.path = path_.toStdString();
+    r.reader = readerOptions();
     r.speed = source_panel_->speed();
     r.pipeline = options;
     startLive(r, Source::Replay);

@@ -36,7 +36,7 @@ std::shared_ptr<SessionBatch> newBatch() {
 // The options that change what a file reads as: a changed mapping re-reads it.
 std::string readerKey(const ReaderOptions& o) {
   return o.format + "|" + o.columns + "|" + o.time_unit + "|" + o.gyro_unit + "|" + o.accel_unit + "|" +
-         std::to_string(o.sample_rate_hz);
+         std::to_string(o.sample_rate_hz) + "|" + o.axes;
 }
 
 std::shared_ptr<const LoadedFile> load(const QString& path, const ReaderOptions& ro, QStringList& problems,

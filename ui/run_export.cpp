@@ -58,6 +58,11 @@ QJsonObject metadata(const RunExportRequest& r, const RunExportResult& res) {
                    {QStringLiteral("detector_multiplier"), o.detector.multiplier},
                    {QStringLiteral("detector_from_rest"), o.detector_from_rest},
                    {QStringLiteral("rest_capture_s"), o.rest_capture_s},
+                   {QStringLiteral("axes"), r.axes.isEmpty() ? QStringLiteral("x,y,z") : r.axes},
+                   {QStringLiteral("mount_rpy_deg"), QJsonArray{units::radToDeg(o.mount.roll_rad),
+                                                                units::radToDeg(o.mount.pitch_rad),
+                                                                units::radToDeg(o.mount.yaw_rad)}},
+                   {QStringLiteral("mount_estimated"), o.aiding_options.estimate_mount},
                    {QStringLiteral("gyro_bias_rad_s"), vec(o.gyro_bias_rad_s)},
                    {QStringLiteral("accel_bias_m_s2"), vec(o.accel_bias_m_s2)}}},
       {QStringLiteral("initial"),
@@ -117,6 +122,7 @@ RunExportResult exportRun(const RunExportRequest& r) {
           num(units::radToDeg(options.initial.lon_rad)) + ", " + num(options.initial.height_m),
       "initial.roll_deg,pitch_deg,yaw_deg = " + num(units::radToDeg(e.roll_rad)) + ", " +
           num(units::radToDeg(e.pitch_rad)) + ", " + num(units::radToDeg(e.yaw_rad)),
+      axesHeaderLine(r.axes.toStdString()),
       mountHeaderLine(options.mount, options.aiding_options.estimate_mount),
       "calibration.gyro_bias_rad_s = " + num(options.gyro_bias_rad_s.x()) + ", " + num(options.gyro_bias_rad_s.y()) +
           ", " + num(options.gyro_bias_rad_s.z()),

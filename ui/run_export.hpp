@@ -31,6 +31,7 @@ struct RunExportRequest {
   SharedSamples samples;
   std::vector<Annotation> annotations;
   QString source;  // file or port, for the header
+  QString axes;    // the sensor -> body axes SPEC the samples were read with (empty: none)
   // The run folder of a live session or of a reopened run (empty for a plain file): the report and
   // the JSON carry its device, recorder counters, calibration and thresholds (run.json + journal).
   QString run_dir;

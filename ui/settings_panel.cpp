@@ -15,7 +15,9 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "core/nav/axes_map.hpp"
 #include "core/nav/units.hpp"
+#include "ui/window_terms.hpp"
 
 namespace sd::ui {
 
@@ -86,6 +88,11 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
   att->addRow(align_status_);
 
   auto* mount = group(QStringLiteral("IMU on the vehicle"));
+  axes_ = new QLineEdit(this);
+  axes_->setObjectName(QStringLiteral("axes"));
+  axes_->setPlaceholderText(QStringLiteral("x,y,z: the sensor's axes are the body's"));
+  connect(axes_, &QLineEdit::textChanged, this, &SettingsPanel::onEdited);
+  mount->addRow(QStringLiteral("sensor axes"), axes_);
   mount_roll_ = addField(QStringLiteral("mount_roll"), -180.0, 180.0, 6, QStringLiteral("0"));
   mount_pitch_ = addField(QStringLiteral("mount_pitch"), -90.0, 90.0, 6, QStringLiteral("0"));
   mount_yaw_ = addField(QStringLiteral("mount_yaw"), -360.0, 360.0, 6, QStringLiteral("0"));
@@ -211,7 +218,37 @@ QString SettingsPanel::invalidReason() const {
       {var_[4], "accel y variance threshold must be positive"}, {var_[5], "accel z variance threshold must be positive"}};
   for (const auto& [e, why] : fields)
     if (!valid(e)) return QStringLiteral("\"%1\": %2").arg(e->text(), QString::fromLatin1(why));
+  if (const QString why = axesProblem(); !why.isEmpty()) return why;
   return {};
+}
+
+QString SettingsPanel::axesProblem() const {
+  const std::string spec = axesSpec().toStdString();
+  std::string error;
+  if (spec.empty() || parseAxesSpec(spec, error)) return {};
+  return inWindowTerms(QString::fromStdString(error));
+}
+
+void SettingsPanel::markAxes() {
+  const QString why = axesProblem();
+  axes_->setStyleSheet(why.isEmpty() ? QString() : QStringLiteral("QLineEdit { border: 2px solid #d04040; }"));
+  axes_->setProperty("invalid", !why.isEmpty());
+  if (!why.isEmpty()) {
+    axes_->setToolTip(why);
+  } else if (axes_->isEnabled()) {
+    axes_->setToolTip(QStringLiteral("body forward, right, down as sensor axes with signs: x,-y,-z for a sensor "
+                                     "whose z points up (most modern IMUs); applied to files and text devices"));
+  }
+}
+
+QString SettingsPanel::axesSpec() const { return axes_->text().trimmed(); }
+
+void SettingsPanel::setAxesSpec(const QString& spec) { axes_->setText(spec); }
+
+void SettingsPanel::setAxesApplies(bool applies, const QString& why) {
+  axes_->setEnabled(applies);
+  if (!applies) axes_->setToolTip(why);
+  markAxes();
 }
 
 void SettingsPanel::onEdited() {
@@ -224,6 +261,7 @@ void SettingsPanel::onEdited() {
                       .arg(e->property("lo").toDouble())
                       .arg(e->property("hi").toDouble()));
   }
+  markAxes();
   const bool aided = aiding_->currentData().toInt() != static_cast<int>(AidingMode::None);
   residual_window_->setEnabled(aided);
   estimate_mount_->setEnabled(aiding_->currentData().toInt() == static_cast<int>(AidingMode::ZuptNhc));
@@ -369,6 +407,7 @@ void SettingsPanel::save(QSettings& s) const {
   s.setValue(QStringLiteral("accel_bias_m_s2"), QVariantList{accel_bias_m_s2_.x(), accel_bias_m_s2_.y(), accel_bias_m_s2_.z()});
   s.setValue(QStringLiteral("aiding"), aiding_->currentData());
   s.setValue(QStringLiteral("estimate_mount"), estimate_mount_->isChecked());
+  s.setValue(QStringLiteral("axes"), axesSpec());
   s.setValue(QStringLiteral("profile"), profile_->currentData());
   s.setValue(QStringLiteral("level_from_rest"), auto_level_->isChecked());
   s.setValue(QStringLiteral("detector"), kind_->currentData());
@@ -386,6 +425,7 @@ void SettingsPanel::restore(const QSettings& s) {
   }
   if (const QVariant v = s.value(g + QStringLiteral("aiding")); v.isValid()) aiding_->setCurrentIndex(aiding_->findData(v.toInt()));
   if (const QVariant v = s.value(g + QStringLiteral("estimate_mount")); v.isValid()) estimate_mount_->setChecked(v.toBool());
+  if (const QVariant v = s.value(g + QStringLiteral("axes")); v.isValid()) axes_->setText(v.toString());
   if (const QVariant v = s.value(g + QStringLiteral("profile")); v.isValid()) profile_->setCurrentIndex(profile_->findData(v.toInt()));
   if (const QVariant v = s.value(g + QStringLiteral("level_from_rest")); v.isValid()) auto_level_->setChecked(v.toBool());
   if (const QVariant v = s.value(g + QStringLiteral("detector")); v.isValid()) kind_->setCurrentIndex(kind_->findData(v.toInt()));

@@ -38,6 +38,13 @@ class SettingsPanel : public QWidget {
   // every attitude shown are then the vehicle's.
   void setMount(double roll_deg, double pitch_deg, double yaw_deg);
   QCheckBox* estimateMountBox() const { return estimate_mount_; }
+  // The sensor -> body axes SPEC of files and text devices (core/nav/axes_map.hpp: "x,-y,-z" for a
+  // sensor whose z points up); empty: the sensor's axes are the body's. Not PipelineOptions: the
+  // reader applies it, so the pipeline, the plots and the exports all see body axes.
+  QString axesSpec() const;
+  void setAxesSpec(const QString& spec);
+  // A run folder's samples were recorded in body axes: the field is shown, not applied, and says why.
+  void setAxesApplies(bool applies, const QString& why = {});
   // The calibration every sample is corrected by (PipelineOptions gyro/accel bias); zero clears it.
   void setCalibration(const Eigen::Vector3d& gyro_bias_rad_s, const Eigen::Vector3d& accel_bias_m_s2);
   Eigen::Vector3d gyroBias_rad_s() const { return gyro_bias_rad_s_; }
@@ -58,7 +65,7 @@ class SettingsPanel : public QWidget {
   void restore(const QSettings& s);
 
   // For tests: the editable widgets by name ("lat", "lon", "height", "roll", "pitch", "yaw",
-  // "mount_roll", "mount_pitch", "mount_yaw",
+  // "axes", "mount_roll", "mount_pitch", "mount_yaw",
   // "false_alarm", "var_gx", "var_gy", "var_gz" [(deg/s)^2], "var_ax", "var_ay", "var_az" [(m/s^2)^2]).
   QLineEdit* field(const QString& name) const;
   QComboBox* aidingBox() const { return aiding_; }
@@ -90,7 +97,9 @@ class SettingsPanel : public QWidget {
   QList<QLineEdit*> numberFields() const;
 
   QLineEdit *lat_, *lon_, *height_, *roll_, *pitch_, *yaw_, *false_alarm_;
-  QLineEdit *mount_roll_, *mount_pitch_, *mount_yaw_;
+  QLineEdit *axes_, *mount_roll_, *mount_pitch_, *mount_yaw_;
+  QString axesProblem() const;
+  void markAxes();
   QCheckBox *estimate_mount_, *auto_level_;
   QLineEdit* var_[6];
   QComboBox *aiding_, *profile_, *kind_, *threshold_mode_;

@@ -1,6 +1,5 @@
 #include "ui/source_panel.hpp"
 
-#include "core/nav/axes_map.hpp"
 #include "ui/elided_label.hpp"
 #include "ui/window_terms.hpp"
 
@@ -66,12 +65,6 @@ SourcePanel::SourcePanel(QWidget* parent) : QWidget(parent) {
   sample_rate_->setSpecialValueText(QStringLiteral("from the time column"));
   sample_rate_->setToolTip(QStringLiteral("times rows without a time column; VectorNav: the unit's output rate"));
   form->addRow(QStringLiteral("Sample rate"), sample_rate_);
-  axes_ = new QLineEdit;
-  axes_->setPlaceholderText(QStringLiteral("x,y,z: the sensor's axes are the body's"));
-  axes_->setToolTip(QStringLiteral("body forward, right, down as sensor axes with signs, e.g. x,-y,-z for a sensor "
-                                   "whose z points up (as for files, docs/formats.md)"));
-  form->addRow(QStringLiteral("Axes"), axes_);
-  connect(axes_, &QLineEdit::textChanged, this, [this] { checkAxes(); });
   ports_ = new QComboBox;
   auto* refresh = new QPushButton(QStringLiteral("Rescan"));
   auto* port_row = new QHBoxLayout;
@@ -205,25 +198,7 @@ live::TextSettings SourcePanel::text() const {
   t.udp_port = static_cast<quint16>(udp_port_->value());
   t.columns = columns_->text().trimmed().toStdString();
   t.sample_rate_hz = sample_rate_->value();
-  t.axes = axes_->text().trimmed().toStdString();
   return t;
-}
-
-QString SourcePanel::axesProblem() const {
-  const std::string spec = axes_->text().trimmed().toStdString();
-  std::string error;
-  if (spec.empty() || parseAxesSpec(spec, error)) return {};
-  return inWindowTerms(QString::fromStdString(error));
-}
-
-void SourcePanel::checkAxes() {
-  const QString why = axesProblem();
-  // As the Settings fields: what was typed stays, marked, with the reason.
-  axes_->setStyleSheet(why.isEmpty() ? QString() : QStringLiteral("QLineEdit { border: 2px solid #d04040; }"));
-  axes_->setProperty("invalid", !why.isEmpty());
-  axes_->setToolTip(why.isEmpty() ? QStringLiteral("body forward, right, down as sensor axes with signs, e.g. x,-y,-z "
-                                                   "for a sensor whose z points up (as for files, docs/formats.md)")
-                                  : why);
 }
 
 void SourcePanel::showProtocolRows() {
@@ -235,7 +210,6 @@ void SourcePanel::showProtocolRows() {
   device_form_->setRowVisible(udp_port_, udp);
   device_form_->setRowVisible(columns_, text && !vectornav);
   device_form_->setRowVisible(sample_rate_, text);
-  device_form_->setRowVisible(axes_, text);
   device_form_->setRowVisible(path_, !udp);
   device_form_->setRowVisible(baud_, !udp);
   device_form_->setRowVisible(rate_range_, !text);

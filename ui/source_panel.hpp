@@ -53,11 +53,8 @@ class SourcePanel : public QWidget {
   QComboBox* protocolBox() const { return protocol_; }
   QComboBox* linkBox() const { return link_; }
   QLineEdit* columnsEdit() const { return columns_; }
-  QLineEdit* axesEdit() const { return axes_; }
   QSpinBox* udpPortBox() const { return udp_port_; }
   QDoubleSpinBox* sampleRateBox() const { return sample_rate_; }
-  // Why the Axes field cannot be used (in the window's terms), or empty.
-  QString axesProblem() const;
   QSlider* seekSlider() const { return seek_; }
   QLabel* healthLabel() const { return health_; }
   QLabel* messageLabel() const;
@@ -81,13 +78,11 @@ class SourcePanel : public QWidget {
  private:
   double sliderTime(int v) const;
   void showProtocolRows();
-  void checkAxes();
 
   QComboBox* protocol_;
   QComboBox* link_;
   QSpinBox* udp_port_;
   QLineEdit* columns_;
-  QLineEdit* axes_;
   QDoubleSpinBox* sample_rate_;
   QFormLayout* device_form_;
   QComboBox* ports_;

@@ -30,7 +30,7 @@ inline QString inWindowTerms(QString message) {
       {"rest-capture-s", "the length of the still start"},
       {"imu", "the IMU noise figures"},
       {"sample-rate", "the sample rate"},
-      {"axes", "the axes"},
+      {"axes", "the sensor axes (Settings)"},
       {"port", "the serial port (Source)"},
       {"baud", "the baud rate (Source)"},
   };

@@ -63,7 +63,6 @@ class RecordingFile {
     input_ = args.positional()[0];
     options_ = readerOptionsFrom(args);
     if (standard_g_unit) options_.g_m_s2 = units::kStandardGravity_m_s2;
-    axes_ = axesFrom(args);
     std::string error;
     // A pipe can be read once: it is copied to an unlinked temporary file (as openReader would) that
     // every pass reads, under the input's name.
@@ -142,12 +141,10 @@ class RecordingFile {
   void prepare(ImuSample& s) const {
     if (!s.has(sample_flags::kHasRates)) incrementToRate(s);
     s.flags |= sample_flags::kHasRates;
-    if (axes_) applyAxes(s, *axes_);
   }
 
   std::string cmd_, input_;
   ReaderOptions options_;
-  std::optional<Eigen::Matrix3d> axes_;
   InputSpool spool_;
   std::size_t count_ = 0;
   double first_start_s_ = 0.0, first_time_s_ = 0.0, last_time_s_ = 0.0;

@@ -50,7 +50,6 @@ int runConvert(const std::vector<std::string>& argv, Io io) {
   const std::string input = args.positional()[0];
   const std::string output = args.required("output");
   const ReaderOptions ro = readerOptionsFrom(args);
-  const auto axes = axesFrom(args);
   WriterOptions wo;
   wo.format = args.value("to").value_or("csv");
   wo.g_m_s2 = ro.g_m_s2;
@@ -80,7 +79,6 @@ int runConvert(const std::vector<std::string>& argv, Io io) {
   double first_s = 0.0, last_s = 0.0;
   bool write_ok = true;
   while (write_ok && reader->next(s)) {
-    applyAxesOption(axes, s);
     if (n == 0) first_s = s.time_s - s.dt_s;
     last_s = s.time_s;
     write_ok = writer->write(s);

@@ -73,8 +73,8 @@ extern "C" void onStopSignal(int) { g_stop = true; }
 // The input as an endless (with --loop) sequence of packets with their intervals.
 class PacketFeed {
  public:
-  PacketFeed(std::string path, ReaderOptions ro, bool loop, DmuEncoding enc, std::optional<Eigen::Matrix3d> axes)
-      : path_(std::move(path)), ro_(std::move(ro)), loop_(loop), enc_(enc), axes_(std::move(axes)) {}
+  PacketFeed(std::string path, ReaderOptions ro, bool loop, DmuEncoding enc)
+      : path_(std::move(path)), ro_(std::move(ro)), loop_(loop), enc_(enc) {}
   bool open(std::string& error) {
     reader_ = openReader(path_, ro_, error);
     return reader_ != nullptr;
@@ -88,7 +88,6 @@ class PacketFeed {
       offset_s_ = device_time_s_;  // the loop continues the device's clock
       first_ = true;
     }
-    applyAxesOption(axes_, s);
     if (first_) {
       start_s_ = s.time_s - s.dt_s;
       first_ = false;
@@ -108,7 +107,6 @@ class PacketFeed {
   ReaderOptions ro_;
   bool loop_;
   DmuEncoding enc_;
-  std::optional<Eigen::Matrix3d> axes_;
   std::unique_ptr<SampleReader> reader_;
   bool first_ = true;
   double start_s_ = 0, offset_s_ = 0, device_time_s_ = 0, last_dt_s_ = 0;
@@ -278,7 +276,7 @@ int runEmulate(const std::vector<std::string>& argv, Io io) {
   enc.accel_range_g = ro.accel_range_g;
   enc.g_m_s2 = ro.g_m_s2;
   enc.negate_accel = accelNegated(ro.accel_sign, true);
-  PacketFeed feed(input, ro, args.flag("loop"), enc, axesFrom(args));
+  PacketFeed feed(input, ro, args.flag("loop"), enc);
   std::string error;
   if (!feed.open(error)) {
     io.err << "strapdown emulate: " << error << '\n';

@@ -177,7 +177,6 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   options.strapdown.height_hold = args.flag("height-hold");
   ReaderOptions ro = readerOptionsFrom(args);
   ro.columns = args.value("input-columns").value_or("");
-  const auto axes = axesFrom(args);
 
   // The run's metadata (initial state, annotations) when the input is a run folder.
   const bool is_run = isRunFolder(input);
@@ -236,6 +235,8 @@ int runExport(const std::vector<std::string>& argv, Io io) {
         error = input + ": " + (r->info().error.empty() ? "not a readable run" : r->info().error);
         return nullptr;
       }
+      std::string unused;  // the SPEC was checked by readerOptionsFrom
+      if (const auto c = ro.axes.empty() ? std::nullopt : parseAxesSpec(ro.axes, unused)) r->setAxes(*c);
       return r;
     }
     return openReader(input, ro, error);
@@ -252,7 +253,6 @@ int runExport(const std::vector<std::string>& argv, Io io) {
     }
     ImuSample s;
     while (reader->next(s)) {
-      applyAxesOption(axes, s);
       if (!(s.dt_s > 0.0)) continue;  // the Pipeline ignores the others
       times.push_back(s.time_s);
       if (want_report && s.time_s - times.front() < options.rest_capture_s) rest.push_back(s);
@@ -295,7 +295,7 @@ int runExport(const std::vector<std::string>& argv, Io io) {
       "settings.rest_capture_s = " + num(options.rest_capture_s) + " (detector thresholds and noise from the still start)",
       "settings.zupt_lookahead_s = " + num(options.zupt_lookahead_s),
       mountHeaderLine(options.mount, options.aiding_options.estimate_mount),
-      "settings.axes = " + args.value("axes").value_or("x,y,z") + " (sensor -> body axes map)",
+      axesHeaderLine(ro.axes),
       "settings.time_range_s = [" + num(from_s) + ", " + num(to_s) + "]",
       "initial.lat_deg,lon_deg,height_m = " + num(lla[0]) + ", " + num(lla[1]) + ", " + num(lla[2]),
       "initial.vel_n_m_s = " + num(vel[0]) + ", " + num(vel[1]) + ", " + num(vel[2]),
@@ -365,7 +365,6 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   std::size_t index = 0;
   auto* run_reader = dynamic_cast<RunReader*>(reader.get());
   while (reader->next(s)) {
-    applyAxesOption(axes, s);
     if (!(s.dt_s > 0.0)) continue;
     if (!pipeline) {
       options.initial.time_s = s.time_s - s.dt_s;

@@ -235,7 +235,6 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
 
   const ReaderOptions ro = readerOptionsFrom(args);
   if (const int rc = refuseUnsafeOutputs("process", {input}, fileOutputs(args, {"output"}), io); rc >= 0) return rc;
-  const auto axes = axesFrom(args);
   std::string error;
   auto reader = openReader(input, ro, error);
   if (!reader) {
@@ -283,7 +282,6 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
     return -1;
   };
   while (reader->next(sample)) {
-    applyAxesOption(axes, sample);
     if (!pipeline) {
       options.initial.time_s = sample.time_s - sample.dt_s;
       pipeline = std::make_unique<Pipeline>(options);

@@ -1,7 +1,7 @@
 #pragma once
 // Options shared by the commands that read IMU files (process, convert, emulate, export): format, error
-// policy, g, accelerometer sign, DMU ranges, delimited-text columns and units -> ReaderOptions; and the
-// sensor -> body axes map (--axes, applied to every sample by applyAxes, also in detect/align/allan/calibrate).
+// policy, g, accelerometer sign, DMU ranges, delimited-text columns and units, the sensor -> body axes
+// map (--axes: the reader applies it to every sample) -> ReaderOptions. Also in detect/align/allan/calibrate.
 // Header-only so every cmd_<name>.cpp can use it without a CMake change.
 
 #include <optional>
@@ -80,21 +80,12 @@ inline ReaderOptions readerOptionsFrom(const Args& args) {
   if (args.has("sample-rate")) ro.sample_rate_hz = positive("sample-rate", 0.0);
   ro.range.max_rate_rad_s = units::degToRad(positive("max-rate", units::radToDeg(ro.range.max_rate_rad_s)));
   ro.range.max_accel_m_s2 = positive("max-accel", ro.range.max_accel_m_s2);
+  if (const auto spec = args.value("axes")) {
+    std::string error;
+    if (!parseAxesSpec(*spec, error)) throw UsageError(error);  // a usage error, not an unreadable input
+    ro.axes = *spec;
+  }
   return ro;
-}
-
-// --axes SPEC as C_body_sensor; nullopt without the option. A bad SPEC is a usage error naming it.
-inline std::optional<Eigen::Matrix3d> axesFrom(const Args& args) {
-  const auto spec = args.value("axes");
-  if (!spec) return std::nullopt;
-  std::string error;
-  auto c = parseAxesSpec(*spec, error);
-  if (!c) throw UsageError(error);
-  return c;
-}
-
-inline void applyAxesOption(const std::optional<Eigen::Matrix3d>& C_body_sensor, ImuSample& s) {
-  if (C_body_sensor) applyAxes(s, *C_body_sensor);
 }
 
 // Prints the reader's rejected lines/packets and its warnings, each "cmd: file:line: reason": at most

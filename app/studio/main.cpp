@@ -1,5 +1,6 @@
 // strapdown-studio [FILE] [--replay FILE --screenshot OUT.png [--at SECONDS]] [--init-lla LAT,LON,H]
-//                  [--init-rpy R,P,Y] [--aiding none|zupt|zupt+nhc] [--dark]
+//                  [--init-rpy R,P,Y] [--aiding none|zupt|zupt+nhc] [--profile cart|foot] [--axes SPEC]
+//                  [--mount-rpy R,P,Y] [--dark]
 //                  [--simulate SCENARIO [--imu PRESET] [--seed N]] [--show-source] [--connect PORT]
 //                  [--show-calibrate]
 #include <QApplication>
@@ -83,8 +84,10 @@ int main(int argc, char** argv) {
                                    QStringLiteral("NAME"));
   const QCommandLineOption mount(
       QStringLiteral("mount-rpy"),
-      QStringLiteral("the IMU's roll,pitch,yaw on the vehicle in deg (a z-up sensor: 180,0,0)"),
-      QStringLiteral("R,P,Y"));
+      QStringLiteral("the IMU's roll,pitch,yaw on the vehicle in deg"), QStringLiteral("R,P,Y"));
+  const QCommandLineOption axes(QStringLiteral("axes"),
+                                QStringLiteral("sensor -> body axes, e.g. x,-y,-z for a z-up sensor (as strapdown)"),
+                                QStringLiteral("SPEC"));
   const QCommandLineOption dark(QStringLiteral("dark"), QStringLiteral("dark theme"));
   const QCommandLineOption simulate(QStringLiteral("simulate"),
                                     QStringLiteral("simulate a test-cart SCENARIO (e.g. rectangle, seed_push, mixed) "
@@ -101,7 +104,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption show_calibrate(
       QStringLiteral("show-calibrate"),
       QStringLiteral("bring the Calibrate tab to the front and capture the first still window once the file is processed"));
-  parser.addOptions({replay, shot, at, lla, rpy, aiding, profile, mount, dark, simulate, imu, seed,
+  parser.addOptions({replay, shot, at, lla, rpy, aiding, profile, mount, axes, dark, simulate, imu, seed,
                      show_source, connect_port, show_calibrate});
   parser.process(*app);  // answers --help / --version and exits
 
@@ -153,6 +156,7 @@ int main(int argc, char** argv) {
     if (!triple(parser.value(mount), v)) return fail(QStringLiteral("--mount-rpy: expected R,P,Y"));
     window.panel()->setMount(v[0], v[1], v[2]);
   }
+  if (parser.isSet(axes)) window.panel()->setAxesSpec(parser.value(axes));  // checked with the other fields
   if (parser.isSet(dark)) window.setDark(true);
   if (parser.isSet(at)) {
     bool ok = false;

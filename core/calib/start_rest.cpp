@@ -8,6 +8,7 @@
 
 #include "core/calib/chi_square.hpp"
 #include "core/calib/stationary_detector.hpp"
+#include "core/nav/axes_map.hpp"
 #include "core/nav/units.hpp"
 
 namespace sd {
@@ -113,25 +114,11 @@ bool StartRestCheck::add(const ImuSample& s) {
 
 std::string gravityAxesAdvice(const Eigen::Vector3d& f) {
   if (!(f.z() > 0.0)) return {};
-  // The sensor axis that points up (f points up at rest) must become body -z; keep another axis as
-  // body x and complete a right-handed frame (body y = z x x).
+  // f is in the body frame, i.e. in the sensor's axes as read: the map that reads it forward-right-down.
   Eigen::Index up = 0;
   f.cwiseAbs().maxCoeff(&up);
   const double up_sign = f(up) > 0.0 ? 1.0 : -1.0;
-  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();  // rows: body axes in sensor coordinates
-  c.row(2) = -up_sign * Eigen::Vector3d::Unit(up).transpose();
-  const Eigen::Index fwd = up == 0 ? 1 : 0;
-  c.row(0) = Eigen::Vector3d::Unit(fwd).transpose();
-  c.row(1) = c.row(2).cross(c.row(0));
-  std::string spec;
-  for (int r = 0; r < 3; ++r) {
-    if (r) spec += ',';
-    for (int k = 0; k < 3; ++k)
-      if (c(r, k) != 0.0) {
-        if (c(r, k) < 0.0) spec += '-';
-        spec += static_cast<char>('x' + k);
-      }
-  }
+  const std::string spec = axesSpecString(axesForGravity(f));
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "gravity points up in the body frame at the start rest (specific force %.2f, %.2f, %.2f m/s^2; "

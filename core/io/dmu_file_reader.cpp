@@ -55,7 +55,7 @@ void DmuFileReader::collectProblems() {
   replay(decoder_.notes(), notes_seen_, [&](const InputProblem& p) { warn(p); });
 }
 
-bool DmuFileReader::next(ImuSample& out) {
+bool DmuFileReader::read(ImuSample& out) {
   if (stopped_on_error_) return false;
   for (;;) {
     if (decoder_.next(out)) {

@@ -20,8 +20,10 @@ class DmuFileReader : public SampleReader {
   DmuFileReader(const DmuFileReader&) = delete;
   DmuFileReader& operator=(const DmuFileReader&) = delete;
 
-  bool next(ImuSample& out) override;
   const DmuDecoder::Counters& counters() const { return decoder_.counters(); }
+
+ protected:
+  bool read(ImuSample& out) override;
 
  private:
   bool readChunk();  // false once the file is exhausted (the decoder is then finished)

@@ -1,6 +1,6 @@
 #pragma once
-// The mount as export headers and run metadata write it (degrees at the edge), so the command line,
-// the window and the run folder say the same thing.
+// The sensor axes and the mount as export headers and run metadata write them (degrees at the edge), so
+// the command line, the window and the run folder say the same thing.
 
 #include <cstdio>
 #include <string>
@@ -9,6 +9,12 @@
 #include "core/nav/units.hpp"
 
 namespace sd {
+
+// "settings.axes = x,-y,-z (...)": the sensor -> body axes map the samples were read with.
+inline std::string axesHeaderLine(const std::string& spec) {
+  return "settings.axes = " + (spec.empty() ? std::string("x,y,z") : spec) +
+         " (sensor -> body axes map; gyro and accel columns are in body axes)";
+}
 
 // "settings.mount_rpy_deg = R, P, Y (...)" or "... = auto (...)": one export header comment line.
 inline std::string mountHeaderLine(const EulerAngles& mount, bool estimated) {

@@ -128,9 +128,18 @@ std::unique_ptr<SampleReader> openReader(const std::string& input, const ReaderO
       message.replace(at, path.size(), input);
     return message;
   };
+  std::optional<Eigen::Matrix3d> C_body_sensor;
+  if (!options.axes.empty()) {
+    C_body_sensor = parseAxesSpec(options.axes, error);
+    if (!C_body_sensor) return nullptr;
+  }
+  auto withAxes = [&](std::unique_ptr<SampleReader> r) {
+    if (r && C_body_sensor) r->setAxes(*C_body_sensor);
+    return r;
+  };
   std::string format = options.format;
   // A recorded run is a folder (docs/run-format.md); its samples are read back losslessly.
-  if (format == "run" || (format == "auto" && isRunFolder(path))) return openRunReader(path, error);
+  if (format == "run" || (format == "auto" && isRunFolder(path))) return withAxes(openRunReader(path, error));
   // The system's reason before any reader guesses (a directory would read as an empty file).
   if (const std::string why = unreadableReason(path); !why.empty()) {
     error = path + (why == "is a directory" ? ": is a directory, not a run folder (no run.json in it)" : ": cannot open: " + why);
@@ -185,7 +194,7 @@ std::unique_ptr<SampleReader> openReader(const std::string& input, const ReaderO
     error = reader->problems().kept()[0].message();
     return nullptr;
   }
-  return reader;
+  return withAxes(std::move(reader));
 }
 
 }  // namespace sd

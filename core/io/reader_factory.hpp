@@ -32,6 +32,9 @@ struct ReaderOptions {
   double sample_rate_hz = 0.0;
   // Text formats: readings beyond these are bad rows (text_sample_reader.hpp, PlausibleRange).
   PlausibleRange range;
+  // Every format: the sensor -> body axes SPEC (core/nav/axes_map.hpp, "x,-y,-z" for a z-up sensor)
+  // applied to every sample read; empty = the sensor's axes are the body's.
+  std::string axes;
 };
 
 // Names accepted by openReader, for --help texts.

@@ -71,7 +71,7 @@ RunReader::RunReader(const std::string& run_dir, ErrorPolicy policy) {
   failOpen("no column header");
 }
 
-bool RunReader::next(ImuSample& out) {
+bool RunReader::read(ImuSample& out) {
   if (!open_ || stopped_on_error_) return false;
   std::string_view line;
   while (lines_->next(line)) {

@@ -16,12 +16,14 @@ namespace sd {
 class RunReader : public SampleReader {
  public:
   explicit RunReader(const std::string& run_dir, ErrorPolicy policy = ErrorPolicy::SkipAndCount);
-  bool next(ImuSample& out) override;
 
   bool isOpen() const { return open_; }
   const RunInfo& info() const { return info_; }
   // Host clock of the sample last returned by next().
   double lastHostTime() const { return last_host_time_s_; }
+
+ protected:
+  bool read(ImuSample& out) override;
 
  private:
   std::unique_ptr<LineReader> lines_;

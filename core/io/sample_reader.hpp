@@ -2,10 +2,13 @@
 // The interface every sample source in core/io implements: a pull-based stream of ImuSample that never
 // holds the whole file in memory.
 
+#include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/io/input_problem.hpp"
+#include "core/nav/axes_map.hpp"
 #include "core/nav/imu_sample.hpp"
 
 namespace sd {
@@ -14,8 +17,15 @@ class SampleReader {
  public:
   virtual ~SampleReader() = default;
 
-  // Next good sample; false at the end of the input or when the policy stopped the read.
-  virtual bool next(ImuSample& out) = 0;
+  // Next good sample, in the body frame when an axes map is set; false at the end of the input or when
+  // the policy stopped the read.
+  bool next(ImuSample& out) {
+    if (!read(out)) return false;
+    if (C_body_sensor_) applyAxes(out, *C_body_sensor_);
+    return true;
+  }
+  // The sensor -> body axes map (`--axes`, core/nav/axes_map.hpp) applied to every sample returned.
+  void setAxes(const Eigen::Matrix3d& C_body_sensor) { C_body_sensor_ = C_body_sensor; }
 
   const ProblemLog& problems() const { return problems_; }
   // Things worth telling that rejected nothing: gaps (samples flagged kGap), a sign convention the data
@@ -34,6 +44,9 @@ class SampleReader {
   }
 
  protected:
+  // The next good sample in the source's own axes.
+  virtual bool read(ImuSample& out) = 0;
+
   // Record a problem; returns false when the policy says stop.
   bool report(InputProblem p) {
     problems_.add(std::move(p));
@@ -56,6 +69,7 @@ class SampleReader {
 
  private:
   std::shared_ptr<void> spool_;
+  std::optional<Eigen::Matrix3d> C_body_sensor_;
 };
 
 }  // namespace sd

@@ -155,7 +155,7 @@ void TextSampleReader::finish(Row_& r) {
   if (sign_check_ && sign_check_->add(s, warning)) warn({source_name_, r.line, r.offset, warning});
 }
 
-bool TextSampleReader::next(ImuSample& out) {
+bool TextSampleReader::read(ImuSample& out) {
   if (stopped_on_error_) return false;
   if (have_pending_) {
     have_pending_ = false;

@@ -23,10 +23,8 @@ namespace sd {
 enum class TimeBase { Stamps, Index, Counter };
 
 class TextSampleReader : public SampleReader {
- public:
-  bool next(ImuSample& out) final;
-
  protected:
+  bool read(ImuSample& out) final;
   TextSampleReader(const std::string& path, ErrorPolicy policy);
 
   enum class Row { Data, Skip, Bad };

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/reader_factory.hpp"
 #include "core/io/run_format.hpp"
 #include "core/nav/imu_sample.hpp"
 #include "core/pipeline/pipeline.hpp"
@@ -111,9 +112,10 @@ struct TextSettings {
 struct SessionRequest {
   enum class Kind { Replay, Serial, Text };
   Kind kind = Kind::Replay;
-  // Replay: any openReader format, or a run folder.
+  // Replay: any openReader format, or a run folder, read as the offline run reads it (columns, units,
+  // axes).
   std::string path;
-  std::string format = "auto";
+  ReaderOptions reader;
   double speed = 1.0;  // 1, 2, 5, 10, ... ; 0 = as fast as possible
   // Serial (Crossbow DMU).
   SerialSettings serial;

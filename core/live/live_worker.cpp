@@ -144,7 +144,7 @@ void LiveWorker::startSession(std::uint64_t job, const SessionRequest& request) 
     replay_ = new ReplaySource(*this, this);
     replay_->setHostOrigin(host_origin_ns_);
     std::string error;
-    if (!replay_->open(request.path, request.format, error)) {
+    if (!replay_->open(request.path, request.reader, error)) {
       delete replay_;
       replay_ = nullptr;
       closeRecorder();

@@ -21,21 +21,15 @@ ReplaySource::ReplaySource(SampleSink& sink, QObject* parent) : QObject(parent),
   host_origin_ns_ = steadyNowNs();
 }
 
-bool ReplaySource::open(const std::string& path, const std::string& format, std::string& error) {
+bool ReplaySource::open(const std::string& path, const ReaderOptions& reader, std::string& error) {
   path_ = path;
-  format_ = format;
+  reader_options_ = reader;
   return rewind(0, error);
 }
 
 bool ReplaySource::rewind(std::uint64_t skip_count, std::string& error) {
   timer_.stop();
-  if (isRunFolder(path_)) {
-    reader_ = openRunReader(path_, error);
-  } else {
-    ReaderOptions ro;
-    ro.format = format_;
-    reader_ = openReader(path_, ro, error);
-  }
+  reader_ = openReader(path_, reader_options_, error);  // a run folder too
   if (!reader_) return false;
   position_ = 0;
   finished_ = false;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "core/io/reader_factory.hpp"
 #include "core/io/sample_reader.hpp"
 #include "core/live/sample_sink.hpp"
 
@@ -22,7 +23,7 @@ class ReplaySource : public QObject {
   ReplaySource(SampleSink& sink, QObject* parent = nullptr);
 
   // Opens `path` (a run folder or a file); false with `error` set.
-  bool open(const std::string& path, const std::string& format, std::string& error);
+  bool open(const std::string& path, const ReaderOptions& reader, std::string& error);
   // Reopens from the first sample and skips `count` samples without delivering them (seek support).
   bool rewind(std::uint64_t skip_count, std::string& error);
 
@@ -51,7 +52,8 @@ class ReplaySource : public QObject {
 
   SampleSink& sink_;
   std::unique_ptr<SampleReader> reader_;
-  std::string path_, format_;
+  std::string path_;
+  ReaderOptions reader_options_;
   QTimer timer_;
   QElapsedTimer clock_;
   double speed_ = 1.0;

@@ -1,5 +1,6 @@
 #include "core/nav/axes_map.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
 #include <sstream>
@@ -55,6 +56,17 @@ std::string axesSpecString(const Eigen::Matrix3d& c) {
     }
   }
   return s;
+}
+
+Eigen::Matrix3d axesForGravity(const Eigen::Vector3d& f) {
+  Eigen::Index up = 0;
+  f.cwiseAbs().maxCoeff(&up);
+  const double up_sign = f(up) > 0.0 ? 1.0 : -1.0;
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();  // rows: body axes in sensor coordinates
+  c.row(2) = -up_sign * Eigen::Vector3d::Unit(up).transpose();
+  c.row(0) = Eigen::Vector3d::Unit(up == 0 ? 1 : 0).transpose();
+  c.row(1) = c.row(2).cross(c.row(0));
+  return c;
 }
 
 void applyAxes(ImuSample& s, const Eigen::Matrix3d& c) {

@@ -18,6 +18,11 @@ namespace sd {
 std::optional<Eigen::Matrix3d> parseAxesSpec(const std::string& spec, std::string& error);
 // The canonical SPEC of a signed permutation matrix ("x,y,z" for the identity).
 std::string axesSpecString(const Eigen::Matrix3d& C_body_sensor);
+// The map that reads a unit at rest as forward-right-down, from its mean specific force in the sensor
+// frame (f points up at rest): the sensor axis nearest to up becomes body -z, another sensor axis body x
+// (heading is the operator's), body y completes a right-handed frame. "x,y,z" for a z-down sensor,
+// "x,-y,-z" for a z-up one.
+Eigen::Matrix3d axesForGravity(const Eigen::Vector3d& mean_f_sensor);
 
 // Rotates a sample from the sensor frame to the body frame: increments and, when present, rates.
 void applyAxes(ImuSample& s, const Eigen::Matrix3d& C_body_sensor);

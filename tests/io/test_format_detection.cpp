@@ -66,6 +66,25 @@ TEST(FormatDetection, UnknownFormatName) {
   EXPECT_EQ(readerFormatNames(), (std::vector<std::string>{"auto", "gyroview", "csv", "increments", "dmu", "run"}));
 }
 
+TEST(FormatDetection, AxesAreAppliedByTheReaderOrRefused) {
+  // ReaderOptions::axes is the one place sensor axes become body axes: every command and the window
+  // read through it. A z-up sensor at rest, turning left at 3 deg/s.
+  const std::string path = test::writeFile("d_axes.csv", "time_s,gx,gy,gz,ax,ay,az\n0,0.01,0.02,0.05,0.1,0.2,9.8\n"
+                                                         "0.01,0.01,0.02,0.05,0.1,0.2,9.8\n");
+  ReaderOptions o;
+  o.axes = "x,-y,-z";
+  std::string error;
+  auto r = openReader(path, o, error);
+  ASSERT_TRUE(r) << error;
+  ImuSample s;
+  ASSERT_TRUE(r->next(s));
+  EXPECT_TRUE(s.gyro_rad_s.isApprox(Eigen::Vector3d(0.01, -0.02, -0.05)));
+  EXPECT_TRUE(s.accel_m_s2.isApprox(Eigen::Vector3d(0.1, -0.2, -9.8)));
+  o.axes = "x,y,-z";  // a reflection: refused before any sample is read, with the reason
+  EXPECT_FALSE(openReader(path, o, error));
+  EXPECT_NE(error.find("reflection"), std::string::npos) << error;
+}
+
 TEST(FormatDetection, ReferenceDataWhenPresent) {
   const std::string inc = std::string(STRAPDOWN_SHARED_DIR) + "/data/navego-synthetic/imu2_increments.txt";
   const std::string rates = std::string(STRAPDOWN_SHARED_DIR) + "/data/navego-synthetic/imu2_rates.csv";

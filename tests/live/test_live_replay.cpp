@@ -137,6 +137,35 @@ TEST(LiveReplay, SeekGivesTheSameSolutionAsAnUninterruptedRun) {
   EXPECT_TRUE(test::sameNav(log.batches.back()->outputs.back().nav, ref.nav.back()));
 }
 
+TEST(LiveReplay, TheReaderOptionsHoldForTheReplayAndItsSeeks) {
+  // The window's reading (axes, columns, rate) must reach the replay and survive a seek, which reopens
+  // the file: here the axes of an upside-down unit (x,-y,-z) turn the file's -g on z into +g.
+  const std::string path = test::writeMotionFile("replay_axes.txt", 1035);  // 5 s
+  LiveController c;
+  test::BatchLog log;
+  log.attach(c);
+  SessionRequest r = replayRequest(path, 0.0);
+  r.reader.axes = "x,-y,-z";
+  c.start(r);
+  ASSERT_TRUE(test::waitFor([&] { return log.final_seen; }, 10000));
+  auto allFlipped = [&] {
+    std::size_t n = 0;
+    for (const auto& b : log.batches)
+      for (const ImuSample& s : b->samples) {
+        EXPECT_NEAR(s.dvel_m_s.z(), 9.80665 / 207.0, 1e-12) << s.time_s;
+        ++n;
+      }
+    return n;
+  };
+  EXPECT_EQ(allFlipped(), 1035u);
+  c.pause();
+  log.batches.clear();
+  c.seek(2.0);
+  ASSERT_TRUE(test::waitFor([&] { return !log.batches.empty(); }, 5000));
+  EXPECT_GT(allFlipped(), 0u);
+  EXPECT_TRUE(c.shutdown(2000));
+}
+
 TEST(LiveReplay, RecordedSessionReplaysToIdenticalOutputs) {
   const std::size_t n = 3000;
   const std::string path = test::writeMotionFile("record_src.txt", n);

@@ -56,6 +56,24 @@ TEST(AxesMap, RefusesReflectionsAndMalformedSpecsNamingThem) {
   EXPECT_NE(refusal("x,--y,-z").find("x, y or z"), std::string::npos);
 }
 
+TEST(AxesMap, GravitySuggestionReadsTheRestAsDown) {
+  // At rest f points up; the suggestion must be a rotation that puts it on body -z, whichever sensor
+  // axis (and sign) it lies on, tilted by a few degrees as a real unit is.
+  const double g = 9.81;
+  EXPECT_EQ(axesSpecString(axesForGravity({0.3, -0.2, g})), "x,-y,-z");   // z-up
+  EXPECT_EQ(axesSpecString(axesForGravity({0.1, 0.2, -g})), "x,y,z");     // already z-down
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {-1.0, 1.0}) {
+      Eigen::Vector3d f(0.4, -0.3, 0.2);
+      f(axis) = sign * g;
+      const Eigen::Matrix3d c = axesForGravity(f);
+      EXPECT_NEAR(c.determinant(), 1.0, 1e-15) << axis << sign;
+      EXPECT_LT((c * f).z(), -0.99 * g) << axis << sign;
+      std::string error;
+      EXPECT_TRUE(parseAxesSpec(axesSpecString(c), error)) << error;
+    }
+}
+
 TEST(AxesMap, RotatesRatesAndSpecificForceAlike) {
   // A z-up sensor lying flat and turning left (counter-clockwise seen from above, +z rate in its frame)
   // is, in forward-right-down, at f = (0, 0, -g) and turning with a negative yaw rate.

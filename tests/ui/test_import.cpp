@@ -3,12 +3,14 @@
 // message in the dialog names a command-line flag.
 #include <QApplication>
 #include <QComboBox>
+#include <QLineEdit>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cstdio>
 
 #include "tests/ui/ui_fixture.hpp"
 #include "ui/import_dialog.hpp"
+#include "ui/settings_panel.hpp"
 
 using namespace sd;
 using namespace sd::ui;
@@ -53,8 +55,19 @@ class ImportTest : public QObject {
     QVERIFY(d.message().contains(QStringLiteral("a sample rate (a counter is not a time)")));
     d.setSampleRate(100.0);
     QVERIFY(d.message().contains(QStringLiteral("Ready to read.")));
-    // The options read the file: time from the counter at 100 Hz, deg/s and g from the header.
+    // Gravity reads +z (a z-up sensor): the dialog suggests the axes that read it as body down.
+    QCOMPARE(d.axesEdit()->text(), QStringLiteral("x,-y,-z"));
+    // A reflection is refused in the window's words and blocks the read; a rotation is ready again.
+    d.axesEdit()->setText(QStringLiteral("x,y,-z"));
+    QVERIFY(d.message().contains(QStringLiteral("rotation")));
+    QVERIFY(!d.message().contains(QStringLiteral("Ready to read.")));
+    QVERIFY(flagFree(d.message()));
+    d.axesEdit()->setText(QStringLiteral("x,-y,-z"));
+    QVERIFY(d.message().contains(QStringLiteral("Ready to read.")));
+    // The options read the file: time from the counter at 100 Hz, deg/s and g from the header, the
+    // z-up sensor's gravity as body down (x,-y,-z: body z = -sensor z).
     const ReaderOptions o = d.options();
+    QCOMPARE(o.axes, std::string("x,-y,-z"));
     std::string error;
     auto reader = openReader(path.toStdString(), o, error);
     QVERIFY2(reader, error.c_str());
@@ -68,7 +81,10 @@ class ImportTest : public QObject {
     }
     QCOMPARE(n, std::size_t{400});
     QVERIFY(std::abs(last_t - 3.99) < 1e-9);
-    QVERIFY(std::abs(f0.z() - 1.0005 * units::kStandardGravity_m_s2) < 1e-9);
+    QVERIFY(std::abs(f0.z() + 1.0005 * units::kStandardGravity_m_s2) < 1e-9);
+    // Settings' axes that already read gravity as down are kept (they may fix the heading axis too).
+    ImportDialog kept(path, p, QStringLiteral("-x,y,-z"));
+    QCOMPARE(kept.axesEdit()->text(), QStringLiteral("-x,y,-z"));
   }
 
   void operatorCorrectsAColumn() {
@@ -112,6 +128,10 @@ class ImportTest : public QObject {
     dialog->accept();
     QTRY_COMPARE_WITH_TIMEOUT(w.session()->raw().size(), std::size_t{400}, test_ui::kWait_ms);
     QCOMPARE(w.readerOptions().sample_rate_hz, 100.0);
+    // The dialog's axes became the Settings' and the session reads gravity as body down.
+    QCOMPARE(w.panel()->field(QStringLiteral("axes"))->text(), QStringLiteral("x,-y,-z"));
+    QCOMPARE(w.readerOptions().axes, std::string("x,-y,-z"));
+    QVERIFY(w.session()->raw().channel(SessionModel::kAccelZ)[0] < 0.0f);
     // A file the reader maps by itself opens without a dialog.
     MainWindow w2(false);
     w2.show();

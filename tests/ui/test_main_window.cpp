@@ -19,6 +19,7 @@
 #include "ui/annotation_model.hpp"
 #include "ui/main_window.hpp"
 #include "ui/plot/time_plot.hpp"
+#include "ui/run_export.hpp"
 #include "ui/screenshot.hpp"
 #include "ui/session_model.hpp"
 #include "ui/settings_panel.hpp"
@@ -140,6 +141,44 @@ class MainWindowTest : public QObject {
     w.refreshPlots();
     QVERIFY(w.plots()[3]->readoutText().contains(QStringLiteral("1&sigma; ")));
     QVERIFY(!w.plots()[3]->readoutText().contains(QStringLiteral("no aiding")));
+  }
+
+  // Issue 20: the sensor axes live in Settings and reach the reader, the run and every export. The
+  // recording is forward-right-down; read as "x,-y,-z" the unit is upside down (180 deg about x): the
+  // start levels to roll 180 and, the strapdown being frame-independent, the track is the same one.
+  void settingsAxesReachTheReaderTheRunAndTheExport() {
+    MainWindow w(false);
+    w.show();
+    w.openFile(file_);
+    QVERIFY(waitRun(w, 0));
+    const History& nav = w.session()->nav();
+    const History& raw = w.session()->raw();
+    QVERIFY(std::abs(nav.channel(SessionModel::kRoll)[0]) < 1.0f);
+    QVERIFY(raw.channel(SessionModel::kAccelZ)[0] < 0.0f);
+    const float n0 = nav.channel(SessionModel::kPosN).back(), e0 = nav.channel(SessionModel::kPosE).back();
+    const float fz0 = raw.channel(SessionModel::kAccelZ)[0], gz0 = raw.channel(SessionModel::kGyroZ)[100];
+    const quint64 job = w.session()->job();
+    QLineEdit* axes = w.panel()->field(QStringLiteral("axes"));
+    axes->setText(QStringLiteral("x,-y,-z"));
+    QVERIFY(waitRun(w, job));
+    QCOMPARE(w.readerOptions().axes, std::string("x,-y,-z"));
+    QCOMPARE(raw.channel(SessionModel::kAccelZ)[0], -fz0);
+    QCOMPARE(raw.channel(SessionModel::kGyroZ)[100], -gz0);
+    QVERIFY(std::abs(std::abs(nav.channel(SessionModel::kRoll)[0]) - 180.0f) < 1.0f);
+    // Same track to float storage (1e-6 relative) plus the levelling's round-off over 20 s.
+    QVERIFY2(std::abs(nav.channel(SessionModel::kPosN).back() - n0) < 1e-3f &&
+                 std::abs(nav.channel(SessionModel::kPosE).back() - e0) < 1e-3f,
+             qPrintable(QStringLiteral("%1 %2 vs %3 %4").arg(nav.channel(SessionModel::kPosN).back())
+                            .arg(nav.channel(SessionModel::kPosE).back()).arg(n0).arg(e0)));
+    // Both export files say which axes the gyro and accel columns are in.
+    const RunExportRequest r = w.exportRequest(false, dir_.path() + QStringLiteral("/axes.csv"), true);
+    const RunExportResult res = exportRun(r);
+    QVERIFY2(res.ok, qPrintable(res.error));
+    QFile csv(r.csv_path), json(r.json_path);
+    QVERIFY(csv.open(QIODevice::ReadOnly) && json.open(QIODevice::ReadOnly));
+    QVERIFY(csv.readAll().contains("settings.axes = x,-y,-z"));
+    const QJsonObject settings = QJsonDocument::fromJson(json.readAll()).object().value(QStringLiteral("settings")).toObject();
+    QCOMPARE(settings.value(QStringLiteral("axes")).toString(), QStringLiteral("x,-y,-z"));
   }
 
   void annotateEditExport() {

@@ -20,6 +20,7 @@
 #include "tests/live/pty_device.hpp"
 #include "ui/main_window.hpp"
 #include "ui/session_model.hpp"
+#include "ui/settings_panel.hpp"
 #include "ui/source_panel.hpp"
 #include "tests/ui/ui_fixture.hpp"
 
@@ -91,8 +92,9 @@ class SourceTest : public QObject {
     dev.unplug();
   }
 
-  // Issue 17: the text protocol through the panel's own fields: UDP, the operator's columns, the
-  // sample rate and the axes (a z-up sensor: body z = -sensor z), exactly as a file would be read.
+  // Issue 17: the text protocol through the panel's own fields: UDP, the operator's columns and the
+  // sample rate, with the Settings' sensor axes (a z-up sensor: body z = -sensor z), exactly as a file
+  // would be read.
   void textOverUdpUsesTheOperatorsMappingAndAxes() {
     QUdpSocket probe;  // a free local port
     QVERIFY(probe.bind(QHostAddress::LocalHost, 0));
@@ -104,20 +106,21 @@ class SourceTest : public QObject {
     SourcePanel* sp = w.sourcePanel();
     sp->protocolBox()->setCurrentIndex(sp->protocolBox()->findData(QStringLiteral("text")));
     sp->linkBox()->setCurrentIndex(1);
-    QVERIFY(sp->axesEdit()->isVisibleTo(sp) && sp->udpPortBox()->isVisibleTo(sp));
+    QVERIFY(sp->udpPortBox()->isVisibleTo(sp));
     sp->udpPortBox()->setValue(port);
     sp->columnsEdit()->setText(QStringLiteral("gx [deg/s],gy [deg/s],gz [deg/s],ax [g],ay [g],az [g]"));
     sp->sampleRateBox()->setValue(100.0);
     // A reflection is refused where it was typed, in the window's words, and Connect does not start.
-    sp->axesEdit()->setText(QStringLiteral("x,y,-z"));
-    QVERIFY(sp->axesEdit()->property("invalid").toBool());
-    QVERIFY(sp->axesEdit()->toolTip().contains(QStringLiteral("reflection")));
-    QVERIFY(!sp->axesEdit()->toolTip().contains(QStringLiteral("--")));
+    QLineEdit* axes = w.panel()->field(QStringLiteral("axes"));
+    axes->setText(QStringLiteral("x,y,-z"));
+    QVERIFY(axes->property("invalid").toBool());
+    QVERIFY(axes->toolTip().contains(QStringLiteral("reflection")));
+    QVERIFY(!axes->toolTip().contains(QStringLiteral("--")));
+    QVERIFY(!w.panel()->invalidReason().contains(QStringLiteral("--")));
     QTest::mouseClick(sp->connectButton(), Qt::LeftButton);
     QCOMPARE(w.source(), MainWindow::Source::Offline);
-    sp->axesEdit()->setText(QStringLiteral("x,-y,-z"));
-    QVERIFY(!sp->axesEdit()->property("invalid").toBool());
-    QCOMPARE(sp->text().axes, std::string("x,-y,-z"));
+    axes->setText(QStringLiteral("x,-y,-z"));
+    QVERIFY(!axes->property("invalid").toBool());
     QTest::mouseClick(sp->connectButton(), Qt::LeftButton);
     QCOMPARE(w.source(), MainWindow::Source::Serial);
     QUdpSocket device;
