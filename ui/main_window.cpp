@@ -230,14 +230,23 @@ void MainWindow::openFileWith(const QString& path, const ReaderOptions& reader) 
     }
   }
   path_ = path;
-  const bool run = isRunFolder(path.toStdString());
-  panel_->setAxesApplies(!run, run ? QStringLiteral("a recorded run's samples are in body axes already (the source "
-                                                    "applied its axes when it recorded them)")
-                                   : QString());
+  updateAxesField();
   axis_->showAll();
   if (persist_) QSettings().setValue(QStringLiteral("window/last_file"), path);
   rerun();
   offerRunRecovery(this, path, [this, path] { openFile(path); });
+}
+
+void MainWindow::updateAxesField() {
+  if (source_mode_ == Source::Serial) {
+    panel_->setAxesApplies(false, QStringLiteral("the device's samples are turned with the axes set at Connect: "
+                                                 "Disconnect to change them"));
+  } else if (isRunFolder(path_.toStdString())) {
+    panel_->setAxesApplies(false, QStringLiteral("a recorded run's samples are in body axes already (the source "
+                                                 "applied its axes when it recorded them)"));
+  } else {
+    panel_->setAxesApplies(true, {});
+  }
 }
 
 ReaderOptions MainWindow::readerOptions() const {
@@ -251,6 +260,8 @@ QString MainWindow::lastFile() const { return QSettings().value(QStringLiteral("
 void MainWindow::rerun() {
   debounce_->stop();
   journal_writer_->noteSettings();  // the settings take effect now
+  // New sensor axes mean new samples: a replay read with the old ones gives way to a re-read of the file.
+  if (source_mode_ == Source::Replay && panel_->axesSpec() != samples_axes_) stopLive();
   if (source_mode_ != Source::Offline) {
     if (const auto options = panel_->options()) rerunLive(*options);
     return;

@@ -216,6 +216,8 @@ class MainWindow : public QMainWindow {
   ReaderOptions reader_options_;
   double limit_s_;
   std::optional<PipelineOptions> last_options_;
+  // Settings' sensor axes: editable unless a device applies them (from Connect) or a run folder is open.
+  void updateAxesField();
   QString samples_axes_;  // the sensor axes the shown samples were read with (for exports)
   TimeAxis* axis_;
   SessionModel* session_;

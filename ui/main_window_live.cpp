@@ -74,9 +74,10 @@ void MainWindow::startLive(const live::SessionRequest& request, Source mode) {
   source_mode_ = mode;
   samples_axes_ = QString::fromStdString(request.kind == live::SessionRequest::Kind::Text     ? request.text.axes
                                          : request.kind == live::SessionRequest::Kind::Replay ? request.reader.axes
-                                                                                             : std::string());
+                                                                                             : request.serial.axes);
   replay_finished_ = false;
   live_->start(request);
+  updateAxesField();
   source_panel_->setState(mode == Source::Serial ? live::LinkState::Connecting : live::LinkState::Replaying);
   run_state_ = mode == Source::Serial ? QStringLiteral("live") : QStringLiteral("replay");
   updateStatus();
@@ -91,10 +92,11 @@ void MainWindow::connectSerial() {
   live::SessionRequest r;
   r.kind = live::SessionRequest::Kind::Serial;
   r.serial = source_panel_->serial();
+  r.serial.axes = panel_->axesSpec().toStdString();  // Settings' sensor axes, applied by the source
   if (source_panel_->textProtocol()) {
     r.kind = live::SessionRequest::Kind::Text;
     r.text = source_panel_->text();
-    r.text.axes = panel_->axesSpec().toStdString();  // Settings' sensor axes, applied by the source
+    r.text.axes = r.serial.axes;
     const TextStreamDecoder check(live::textDecoderOptions(r.text));
     if (!check.ok()) {
       statusBar()->showMessage(inWindowTerms(QString::fromStdString(check.error())), 8000);
@@ -137,6 +139,7 @@ void MainWindow::stopLive() {
   if (source_mode_ == Source::Offline) return;
   live_->stop();
   source_mode_ = Source::Offline;
+  updateAxesField();
   // The emulator serves only this window: end it once the worker has sent G and closed the port.
   if (emulator_) {
     QTimer::singleShot(300, this, [this, p = emulator_] {
@@ -325,6 +328,7 @@ void MainWindow::onLiveBatch(const live::LiveBatchPtr& b) {
                                8000);
     } else {
       source_mode_ = Source::Offline;
+      updateAxesField();
       run_state_ = QStringLiteral("finished");
     }
     if (calibrate_->capturing() && calibrate_->mode() == CalibratePanel::Mode::Live) calibrate_->endOfData();

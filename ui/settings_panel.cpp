@@ -237,7 +237,7 @@ void SettingsPanel::markAxes() {
     axes_->setToolTip(why);
   } else if (axes_->isEnabled()) {
     axes_->setToolTip(QStringLiteral("body forward, right, down as sensor axes with signs: x,-y,-z for a sensor "
-                                     "whose z points up (most modern IMUs); applied to files and text devices"));
+                                     "whose z points up (most modern IMUs); applied to files, their replays and devices"));
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/nav/axes_map.hpp"
 #include "core/nav/units.hpp"
 
 namespace sd {
@@ -188,6 +189,7 @@ void DmuDecoder::emit(const std::uint8_t* p, std::uint64_t offset) {
   s.raw[7] = raw.timer;
   s.temperature_c = dmu::temperatureC(raw.temperature);
   rateToIncrement(s);
+  if (opt_.C_body_sensor) applyAxes(s, *opt_.C_body_sensor);
   s.flags |= flags;
   out_.push_back(std::move(out));
 

@@ -15,7 +15,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <Eigen/Core>
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,9 @@ class DmuDecoder {
     double nominal_rate_hz = 207;
     double g_m_s2 = 9.80665;                // the g of the accelerometer counts
     std::string source_name = "dmu stream";  // file or port name used in problem messages
+    // Sensor -> body axes (--axes, core/nav/axes_map.hpp) for a live device; files get theirs from
+    // SampleReader like every other format.
+    std::optional<Eigen::Matrix3d> C_body_sensor;
   };
   explicit DmuDecoder(Options options);
 

@@ -80,6 +80,7 @@ struct SerialSettings {
   double rate_range_deg_s = 100.0;
   double accel_range_g = 2.0;
   bool negate_accel = true;
+  std::string axes;  // --axes SPEC, sensor -> body; empty: none (the DMU itself is forward-right-down)
   double nominal_rate_hz = 207.0;
   bool polled = false;             // ask for each packet with G instead of continuous mode
   int handshake_timeout_ms = 300;  // per try

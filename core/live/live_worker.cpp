@@ -10,6 +10,7 @@
 #include "core/live/replay_source.hpp"
 #include "core/live/run_recorder.hpp"
 #include "core/live/text_source.hpp"
+#include "core/nav/axes_map.hpp"
 #include "core/nav/units.hpp"
 #ifdef STRAPDOWN_LIVE_HAVE_SERIAL
 #include "core/live/serial_source.hpp"
@@ -97,6 +98,20 @@ void LiveWorker::startSession(std::uint64_t job, const SessionRequest& request) 
     Q_EMIT sessionError(job_, QString::fromStdString(message));  // before the final batch, always
     publish(true);
   };
+  // The sensor axes of the session's samples: the device's (Serial, Text) or the replay reader's.
+  const std::string& axes = request.kind == SessionRequest::Kind::Serial ? request.serial.axes
+                            : request.kind == SessionRequest::Kind::Text ? request.text.axes
+                                                                         : request.reader.axes;
+  std::string axes_spec = "x,y,z";
+  if (!axes.empty()) {
+    std::string error;
+    const auto C_body_sensor = parseAxesSpec(axes, error);
+    if (!C_body_sensor) {
+      fail(error);
+      return;
+    }
+    axes_spec = axesSpecString(*C_body_sensor);
+  }
 
   if (!request.record_dir.empty()) {
     RunMetadata meta = request.metadata;
@@ -111,6 +126,8 @@ void LiveWorker::startSession(std::uint64_t job, const SessionRequest& request) 
     meta.init_yaw_deg = units::radToDeg(e.yaw_rad);
     meta.sections.emplace_back("mount", mountJsonSection(request.pipeline.mount,
                                                          request.pipeline.aiding_options.estimate_mount));
+    // The recorded samples are in body axes already; this says which map made them so.
+    meta.sections.emplace_back("axes", "{\"spec\": \"" + axes_spec + "\"}");
     if (request.kind == SessionRequest::Kind::Serial) {
       meta.source = "serial";
       meta.device_port = request.serial.port.toStdString();

@@ -3,6 +3,8 @@
 #include <QFileInfo>
 #include <QSerialPortInfo>
 
+#include "core/nav/axes_map.hpp"
+
 namespace sd::live {
 
 namespace {
@@ -13,6 +15,8 @@ DmuDecoder::Options decoderOptions(const SerialSettings& s) {
   o.negate_accel = s.negate_accel;
   o.nominal_rate_hz = s.nominal_rate_hz;
   o.source_name = s.port.toStdString();
+  std::string error;  // a bad SPEC is refused before the source starts (LiveWorker::start)
+  if (!s.axes.empty()) o.C_body_sensor = parseAxesSpec(s.axes, error);
   return o;
 }
 

@@ -6,6 +6,8 @@
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "core/io/run_reader.hpp"
@@ -14,6 +16,7 @@
 
 #ifdef STRAPDOWN_LIVE_HAVE_SERIAL
 #include "core/io/dmu_decoder.hpp"
+#include "core/nav/units.hpp"
 
 namespace sd {
 namespace {
@@ -213,6 +216,53 @@ TEST(LiveSerial, PolledModeDeliversPackets) {
   for (const auto& b : log.batches) got.insert(got.end(), b->samples.begin(), b->samples.end());
   ASSERT_GE(sent.size(), got.size());
   for (std::size_t k = 0; k < got.size(); ++k) EXPECT_TRUE(sameCounts(got[k], sent[k])) << k;
+  EXPECT_TRUE(c.shutdown(2000));
+}
+
+TEST(LiveSerial, TheSettingsAxesTurnTheDevicesSamplesAndTheRunSaysSo) {
+  // The window's sensor axes reach a DMU as they reach a text device: applied by the source, so the
+  // recorded run is in body axes and its run.json names the map. 180 deg about x: y and z change sign.
+  const std::string link = test::scratchPath("dmu-link-axes");
+  const std::string run = test::scratchPath("serial_run_axes");
+  test::PtyDevice dev(link);
+  ASSERT_TRUE(dev.plug());
+  std::vector<ImuSample> got;
+  {
+    LiveController c;
+    test::BatchLog log;
+    log.attach(c);
+    SessionRequest r = serialRequest(link, run);
+    r.serial.axes = "x,-y,-z";
+    c.start(r);
+    ASSERT_TRUE(test::waitFor([&] { return log.samples >= 50; }, 5000));
+    c.stop();
+    ASSERT_TRUE(test::waitFor([&] { return log.final_seen; }, 3000));
+    for (const auto& b : log.batches) got.insert(got.end(), b->samples.begin(), b->samples.end());
+    EXPECT_TRUE(c.shutdown(2000));
+  }
+  const auto sent = dev.sent();
+  dev.unplug();
+  DmuDecoder::Options o;  // the same counts without the map
+  ASSERT_GE(sent.size(), got.size());
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    ASSERT_TRUE(sameCounts(got[k], sent[k])) << k;
+    const double w_y = units::degToRad(dmu::rateDegS(sent[k].rate[1], o.rate_range_deg_s));
+    const double f_z = -dmu::accelG(sent[k].accel[2], o.accel_range_g) * o.g_m_s2;  // Crossbow reports -f
+    ASSERT_DOUBLE_EQ(got[k].gyro_rad_s.y(), -w_y) << k;
+    ASSERT_DOUBLE_EQ(got[k].accel_m_s2.z(), -f_z) << k;
+  }
+  std::ifstream json(run + "/run.json");
+  const std::string meta((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(meta.find("\"axes\": {\"spec\": \"x,-y,-z\"}"), std::string::npos) << meta;
+  // A reflection never starts a session.
+  LiveController c;
+  QString message;
+  QObject::connect(&c, &LiveController::sessionError, &c, [&](const QString& m) { message = m; });
+  SessionRequest bad = serialRequest(link);
+  bad.serial.axes = "x,y,-z";
+  c.start(bad);
+  ASSERT_TRUE(test::waitFor([&] { return !message.isEmpty(); }, 3000));
+  EXPECT_TRUE(message.contains(QStringLiteral("reflection"))) << message.toStdString();
   EXPECT_TRUE(c.shutdown(2000));
 }
 

@@ -77,11 +77,17 @@ class SourceTest : public QObject {
       // The solution follows the samples (outputs may lag by the ZUPT look-ahead, never lead).
       QVERIFY(!w.session()->nav().empty());
       QVERIFY(w.session()->nav().time().back() <= raw.time().back() + 1e-9);
+      // The device's axes were fixed at Connect: the Settings field says so instead of taking edits
+      // that could not reach the samples.
+      QLineEdit* axes = w.panel()->field(QStringLiteral("axes"));
+      QVERIFY(!axes->isEnabled());
+      QVERIFY(axes->toolTip().contains(QStringLiteral("Disconnect")));
 
       QTest::mouseClick(sp->disconnectButton(), Qt::LeftButton);
       QTRY_VERIFY_WITH_TIMEOUT(w.session()->complete(), kWait_ms);
       QCOMPARE(sp->stateText(), QStringLiteral("idle"));
       QCOMPARE(w.source(), MainWindow::Source::Offline);
+      QVERIFY(axes->isEnabled());
       // The run folder holds every sample the window showed, and is closed.
       const QString run = w.lastRunFolder();
       QVERIFY(run.startsWith(runs));
@@ -218,7 +224,16 @@ class SourceTest : public QObject {
     QCOMPARE(w.stateChipText(), QStringLiteral("replay finished"));
     QVERIFY(w.replayFinished());
     QVERIFY(w.statusText().contains(QStringLiteral("replay finished")));
-    w.stopLive();
+
+    // New sensor axes mean new samples: the replay (read with the old ones) gives way to the whole
+    // file re-read with the new ones.
+    const quint64 replay_job = w.session()->job();
+    w.panel()->field(QStringLiteral("axes"))->setText(QStringLiteral("x,-y,-z"));
+    QTRY_VERIFY_WITH_TIMEOUT(w.source() == MainWindow::Source::Offline && w.session()->complete() &&
+                                 w.session()->job() != replay_job && w.session()->job() < MainWindow::kLiveJobBase,
+                             kWait_ms);
+    QVERIFY(w.session()->raw().channel(SessionModel::kAccelZ)[0] > 0.0f);  // the file's -g on z, turned
+    QVERIFY(std::abs(w.session()->endTime() - 20.0) < 0.005);
   }
 };
 
