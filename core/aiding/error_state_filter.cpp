@@ -423,7 +423,7 @@ bool ErrorStateFilter::zaruGatePasses(const Eigen::Vector3d& residual_rad_s, con
   return e.dot(s.ldlt().solve(e)) < options_.zupt_gate_chi2;
 }
 
-Eigen::Matrix3d ErrorStateFilter::stillAccelResidualCov(const NavState& nav, double gravity_m_s2, double dt_s) const {
+Eigen::Matrix3d ErrorStateFilter::stillAccelFilterCov(const NavState& nav, double gravity_m_s2) const {
   // r_f = dba - C_b_n [g x] phi: H = [-C_b_n [g x] | I] on (phi, dba).
   Eigen::Matrix<double, 3, 6> h;
   h.leftCols<3>() = -nav.C_n_b.transpose() * skew(Eigen::Vector3d(0.0, 0.0, gravity_m_s2));
@@ -431,16 +431,10 @@ Eigen::Matrix3d ErrorStateFilter::stillAccelResidualCov(const NavState& nav, dou
   Eigen::Matrix<double, 6, 6> p;
   p << P_.block<3, 3>(kAtt, kAtt), P_.block<3, 3>(kAtt, kAccelBias), P_.block<3, 3>(kAccelBias, kAtt),
       P_.block<3, 3>(kAccelBias, kAccelBias);
-  Eigen::Matrix3d s = h * p * h.transpose();
-  s.diagonal() += noise_.accel_white_m_s2_sqrt_hz.cwiseAbs2() / dt_s;
-  return s;
+  return h * p * h.transpose();
 }
 
-Eigen::Matrix3d ErrorStateFilter::stillGyroResidualCov(double dt_s) const {
-  Eigen::Matrix3d s = P_.block<3, 3>(kGyroBias, kGyroBias);
-  s.diagonal() += noise_.gyro_white_rad_s_sqrt_hz.cwiseAbs2() / dt_s;
-  return s;
-}
+Eigen::Matrix3d ErrorStateFilter::stillGyroFilterCov() const { return P_.block<3, 3>(kGyroBias, kGyroBias); }
 
 void ErrorStateFilter::inject(NavState& nav, const EpochEarth& earth) {
   applyCorrection(nav, dx_, earth, origin_);

@@ -177,10 +177,11 @@ class ErrorStateFilter {
   // NaN when the mount is not estimated.
   Eigen::Vector2d mountSigma_rad() const;
 
-  // Covariances of the still-sensor residuals r_f = f + C_b_n g_n and r_w = w - C_b_n w_ie for a
-  // sample of interval dt (white noise N^2/dt plus the filter's tilt/bias uncertainty).
-  Eigen::Matrix3d stillAccelResidualCov(const NavState& nav, double gravity_m_s2, double dt_s) const;
-  Eigen::Matrix3d stillGyroResidualCov(double dt_s) const;
+  // The filter's part of the covariances of the still-sensor residuals r_f = f + C_b_n g_n and
+  // r_w = w - C_b_n w_ie: its tilt/bias uncertainty, the same for every sample of a short window (the
+  // white part is noise() squared over dt, per sample).
+  Eigen::Matrix3d stillAccelFilterCov(const NavState& nav, double gravity_m_s2) const;
+  Eigen::Matrix3d stillGyroFilterCov() const;
   std::uint64_t rejectedZupts() const { return rejected_zupts_; }
 
  private:

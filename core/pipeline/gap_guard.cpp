@@ -138,7 +138,7 @@ ErrorCovariance covarianceAfterRelevel(const ErrorCovariance& P_in, const NavSta
   ErrorCovariance P = P_in;
   const double w2 = kRelevelPrior_rad * kRelevelPrior_rad;
   addAttitudeNoise(P, Eigen::Vector3d(w2, w2, 0.0), r_n_m, Eigen::Vector3d::Zero());
-  // r_f = dba - C_b_n [g x] phi (ErrorStateFilter::stillAccelResidualCov), x and y rows: the tilt.
+  // r_f = dba - C_b_n [g x] phi (ErrorStateFilter::stillAccelFilterCov), x and y rows: the tilt.
   const Eigen::Matrix3d h_att = -nav.C_n_b.transpose() * skew(Eigen::Vector3d(0.0, 0.0, gravity_m_s2));
   const double n = static_cast<double>(std::max<std::size_t>(samples, 1));
   for (int i = 0; i < 2; ++i) {

@@ -271,9 +271,11 @@ Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
     const ImuSample s = calibrated(raw, true);
     const EpochEarth& e = strapdown_.lastEarth();
     const NavState& nav = strapdown_.state();
+    const ImuNoise& n = filter_.noise();
     p.detection = residual_.update(s, nav, e.gravity_m_s2, e.omega_ie_n,
-                                   filter_.stillAccelResidualCov(nav, e.gravity_m_s2, s.dt_s),
-                                   filter_.stillGyroResidualCov(s.dt_s));
+                                   {filter_.stillAccelFilterCov(nav, e.gravity_m_s2),
+                                    n.accel_white_m_s2_sqrt_hz.cwiseAbs2() / s.dt_s},
+                                   {filter_.stillGyroFilterCov(), n.gyro_white_rad_s_sqrt_hz.cwiseAbs2() / s.dt_s});
     p.stationary = p.detection.stationary;
     if (second_opinion_) {
       // Fed with the fixed calibration only, like the rest its thresholds came from.

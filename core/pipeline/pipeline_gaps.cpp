@@ -72,7 +72,7 @@ void Pipeline::crossGap(const GapCheck& gap) {
     if (smoother_) smoother_->restart(filter_.lastRecord());
   }
   // The detectors' windows hold samples from before the gap.
-  residual_ = ResidualDetector(options_.residual);
+  residual_.reset();
   if (detector_) detector_->reset();
   if (second_opinion_) second_opinion_->reset();
   second_still_ = false;
