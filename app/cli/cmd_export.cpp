@@ -228,19 +228,8 @@ int runExport(const std::vector<std::string>& argv, Io io) {
   const double* vel = init.vel;
   const double* rpy = init.rpy;
 
-  auto open = [&]() -> std::unique_ptr<SampleReader> {
-    if (is_run) {
-      auto r = std::make_unique<RunReader>(input, ro.policy);
-      if (!r->isOpen()) {
-        error = input + ": " + (r->info().error.empty() ? "not a readable run" : r->info().error);
-        return nullptr;
-      }
-      std::string unused;  // the SPEC was checked by readerOptionsFrom
-      if (const auto c = ro.axes.empty() ? std::nullopt : parseAxesSpec(ro.axes, unused)) r->setAxes(*c);
-      return r;
-    }
-    return openReader(input, ro, error);
-  };
+  if (is_run) ro.format = "run";
+  auto open = [&] { return openReader(input, ro, error); };
 
   // First pass: the sample times, so instant markers can go to their nearest sample.
   std::vector<double> times;

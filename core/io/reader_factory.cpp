@@ -139,7 +139,7 @@ std::unique_ptr<SampleReader> openReader(const std::string& input, const ReaderO
   };
   std::string format = options.format;
   // A recorded run is a folder (docs/run-format.md); its samples are read back losslessly.
-  if (format == "run" || (format == "auto" && isRunFolder(path))) return withAxes(openRunReader(path, error));
+  if (format == "run" || (format == "auto" && isRunFolder(path))) return withAxes(openRunReader(path, error, options.policy));
   // The system's reason before any reader guesses (a directory would read as an empty file).
   if (const std::string why = unreadableReason(path); !why.empty()) {
     error = path + (why == "is a directory" ? ": is a directory, not a run folder (no run.json in it)" : ": cannot open: " + why);

@@ -118,8 +118,8 @@ bool RunReader::read(ImuSample& out) {
   return false;
 }
 
-std::unique_ptr<SampleReader> openRunReader(const std::string& run_dir, std::string& error) {
-  auto reader = std::make_unique<RunReader>(run_dir);
+std::unique_ptr<SampleReader> openRunReader(const std::string& run_dir, std::string& error, ErrorPolicy policy) {
+  auto reader = std::make_unique<RunReader>(run_dir, policy);
   if (!reader->isOpen()) {
     error = reader->problems().kept().empty() ? run_dir + ": cannot open run" : reader->problems().kept()[0].message();
     return nullptr;

@@ -33,6 +33,7 @@ class RunReader : public SampleReader {
 };
 
 // nullptr with `error` set when `run_dir` is not a readable run.
-std::unique_ptr<SampleReader> openRunReader(const std::string& run_dir, std::string& error);
+std::unique_ptr<SampleReader> openRunReader(const std::string& run_dir, std::string& error,
+                                            ErrorPolicy policy = ErrorPolicy::SkipAndCount);
 
 }  // namespace sd
