@@ -77,9 +77,15 @@ struct Stem {
   const char* name;
   Quantity q;
   bool axis;
+  // A message's own stamp (ROS's header.stamp): found after leading words ("field.header.stamp") and
+  // taken over a recording time ("%time", bagpy's "Time": when the bag wrote the message).
+  bool message_stamp = false;
 };
 // Longest first among stems sharing a prefix, so "a_rs_s" wins over "a".
 const Stem kStems[] = {
+    {"header_stamp_nsecs", Quantity::TimeNanos, false, true}, {"header_stamp_nanosec", Quantity::TimeNanos, false, true},
+    {"header_stamp_secs", Quantity::Time, false, true},       {"header_stamp_sec", Quantity::Time, false, true},
+    {"header_stamp", Quantity::Time, false, true},
     {"angular_velocity", Quantity::Gyro, true}, {"angular_rate", Quantity::Gyro, true},
     {"gyroscope", Quantity::Gyro, true},        {"gyro", Quantity::Gyro, true},
     {"gyr", Quantity::Gyro, true},              {"omega", Quantity::Gyro, true},
@@ -132,6 +138,13 @@ bool matchStem(const std::string& base, const Stem& st, int& axis, std::string& 
 }
 
 }  // namespace
+
+TimeUnitGuess timeUnitFromStep(double step) {
+  if (!(step > 1.0)) return {};
+  for (const TimeUnitGuess g : {TimeUnitGuess{1e-3, "ms"}, TimeUnitGuess{1e-6, "us"}})
+    if (step * g.to_si <= 0.1) return g;
+  return {1e-9, "ns"};
+}
 
 std::vector<std::string> splitHeader(std::string_view line) {
   std::vector<std::string> out;
@@ -193,9 +206,11 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
                 std::string& error) {
   map = ColumnMap{};
   int gyro[3] = {-1, -1, -1}, accel[3] = {-1, -1, -1}, dth[3] = {-1, -1, -1}, dv[3] = {-1, -1, -1};
+  bool time_is_message_stamp = false;
   for (std::size_t c = 0; c < names.size(); ++c) {
     std::string name = lower(trimView(names[c]));
-    while (!name.empty() && name.front() == '#') name.erase(0, 1);
+    // '#' opens EuRoC's header, '%' rostopic's ("%time").
+    while (!name.empty() && (name.front() == '#' || name.front() == '%')) name.erase(0, 1);
     std::string bracket;
     const auto open = name.find_first_of("[(");
     if (open != std::string::npos) {
@@ -210,6 +225,7 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
     std::replace(base.begin(), base.end(), '.', '_');
     ColumnSpec spec;
     std::string suffix;
+    bool message_stamp = false;
     // The whole name first, then without its leading words ("IMU Gyroscope X" -> "gyroscope_x"),
     // unless a dropped word changes the meaning ("Free Acc X").
     for (std::size_t from = 0; from < base.size() && spec.quantity == Quantity::Ignore;) {
@@ -217,7 +233,7 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
       for (const Stem& st : kStems) {
         int axis = 0;
         // A time must be named as one: "host_time_s" is another clock, "GPS time" too.
-        if (from > 0 && st.q == Quantity::Time) continue;
+        if (from > 0 && st.q == Quantity::Time && !st.message_stamp) continue;
         if (!matchStem(rest, st, axis, suffix)) continue;
         // A suffix must be a unit of that quantity ("rate_x_foo" is not a rate).
         if (!suffix.empty() && !unitFactor(st.q, suffix, g_m_s2) && st.q != Quantity::Temperature &&
@@ -225,6 +241,7 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
           continue;
         spec.quantity = st.q;
         spec.axis = axis;
+        message_stamp = st.message_stamp;
         break;
       }
       const auto next = base.find('_', from);
@@ -243,7 +260,10 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
                                 : spec.quantity == Quantity::Accel ? overrides.accel
                                                                    : std::string();
     if (!forced.empty()) unit = lower(forced);
-    if (!unit.empty() && spec.quantity != Quantity::Flags && spec.quantity != Quantity::Counter) {
+    if (spec.quantity == Quantity::TimeNanos) {
+      spec.to_si = 1e-9;
+      spec.has_unit = true;
+    } else if (!unit.empty() && spec.quantity != Quantity::Flags && spec.quantity != Quantity::Counter) {
       const auto f = unitFactor(spec.quantity, unit, g_m_s2);
       if (!f) {
         error = column + ": unknown unit '" + unit + "' for " + describe(spec.quantity);
@@ -261,8 +281,21 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
       case Quantity::Dvel: slot = &dv[spec.axis]; break;
       case Quantity::Temperature: slot = &map.temperature; break;
       case Quantity::Counter: slot = &map.counter; break;
+      case Quantity::TimeNanos: slot = &map.time_nanos; break;
       default: slot = &map.flags; break;
     }
+    if (*slot >= 0 && spec.quantity == Quantity::Time && message_stamp != time_is_message_stamp) {
+      // Two clocks: the message's stamp wins, the other is listed as ignored.
+      const int loser = message_stamp ? *slot : static_cast<int>(c);
+      map.ignored.push_back(names[static_cast<std::size_t>(loser)]);
+      if (!message_stamp) {
+        map.columns.push_back(ColumnSpec{});
+        continue;
+      }
+      map.columns[static_cast<std::size_t>(loser)] = ColumnSpec{};
+      *slot = -1;
+    }
+    if (spec.quantity == Quantity::Time) time_is_message_stamp = message_stamp;
     if (*slot >= 0) {
       error = column + ": the same quantity as column " + std::to_string(*slot + 1) + " '" +
               text::echo(names[static_cast<std::size_t>(*slot)]);
@@ -270,6 +303,11 @@ bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& over
     }
     *slot = static_cast<int>(c);
     map.columns.push_back(spec);
+  }
+  if (map.time_nanos >= 0 && map.time < 0) {
+    error = "column " + std::to_string(map.time_nanos + 1) + " '" + names[static_cast<std::size_t>(map.time_nanos)] +
+            "' is the nanoseconds of a stamp whose seconds column is missing";
+    return false;
   }
   auto complete = [](const int* a) { return a[0] >= 0 && a[1] >= 0 && a[2] >= 0; };
   if (map.time < 0 && !overrides.time_optional) {

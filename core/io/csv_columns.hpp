@@ -16,7 +16,8 @@ namespace sd {
 
 // Counter: a packet or sample counter (PacketCounter, sample_index, seq): never a time, but with a
 // known sample rate it gives one that keeps gaps (time = (counter - first) / rate).
-enum class Quantity { Ignore, Time, Gyro, Accel, Dtheta, Dvel, Temperature, Flags, Counter };
+// TimeNanos: the nanoseconds part of a stamp split in two (ROS's header.stamp.secs / .nsecs).
+enum class Quantity { Ignore, Time, Gyro, Accel, Dtheta, Dvel, Temperature, Flags, Counter, TimeNanos };
 
 struct ColumnSpec {
   Quantity quantity = Quantity::Ignore;
@@ -35,7 +36,7 @@ struct ColumnMap {
   bool rates = true;                // gyro/accel (else dtheta/dvel)
   int time = -1;
   std::array<int, 3> angular{-1, -1, -1}, linear{-1, -1, -1};  // gyro or dtheta; accel or dvel
-  int temperature = -1, flags = -1, counter = -1;
+  int temperature = -1, flags = -1, counter = -1, time_nanos = -1;
   std::vector<std::string> ignored;  // names of ignored columns
 };
 
@@ -48,6 +49,15 @@ std::vector<std::string> splitHeader(std::string_view line);
 // as RepoIMU's "Time (s);IMU Acceleration;;;" over ";X;Y;Z") are combined into one name per column,
 // the group filled forward and its unit moved last: "IMU Acceleration X", "Gyroscope X (deg/s)".
 std::vector<std::string> headerNames(const std::vector<std::string>& text_lines);
+
+// A time column without a unit is in seconds unless its typical step (`step`, in the file's numbers)
+// exceeds 1: no IMU samples slower than 1 Hz, so the step is then in ms, us or ns, whichever is the
+// largest that makes it at most 0.1 s (a 10 Hz IMU in ms, 1 kHz in us, rostopic's "%time" in ns).
+struct TimeUnitGuess {
+  double to_si = 1.0;
+  const char* name = "s";
+};
+TimeUnitGuess timeUnitFromStep(double step);
 
 // Builds the map, or returns false with `error` naming the column and the problem.
 bool mapColumns(const std::vector<std::string>& names, const UnitOverrides& units, double g_m_s2, ColumnMap& map,

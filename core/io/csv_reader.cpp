@@ -1,6 +1,8 @@
 #include "core/io/csv_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/io/text_fields.hpp"
 
@@ -108,33 +110,60 @@ void CsvReader::readHeader(const std::string& path, const CsvOptions& options) {
     stopped_on_error_ = true;
     return;
   }
+  // A unit named in the header or forced (--time-unit) has has_unit set.
+  if (map_.time >= 0 && map_.time_nanos < 0 && !map_.columns[static_cast<std::size_t>(map_.time)].has_unit)
+    guessTimeUnit(path, names[static_cast<std::size_t>(map_.time)]);
   parser_.setMap(map_);
 }
 
-bool CsvReader::stampsTooRough(const std::string& path, double rate_hz) {
+std::vector<double> CsvReader::firstStamps(const std::string& path, std::size_t count) const {
   LineReader peek(path);
   std::string_view line;
   std::string_view f[kMaxColumns];
-  const double nominal = 1.0 / rate_hz;
-  std::size_t steps = 0, rough = 0;
-  double prev = 0.0;
-  bool have_prev = false;
-  while (steps < 10000 && peek.next(line)) {
+  std::vector<double> stamps;
+  while (stamps.size() < count && peek.next(line)) {
     if (peek.lineNumber() < data_line_) continue;
     const std::string_view t = text::trim(line);
     if (t.empty() || t.front() == '#') continue;
     const std::size_t n = text::splitFields(t, f, kMaxColumns);
     double v = 0.0;
     if (n != map_.columns.size() || text::parseDouble(f[map_.time], v) != text::NumberStatus::Ok) continue;
-    v *= map_.columns[static_cast<std::size_t>(map_.time)].to_si;
-    if (have_prev) {
-      ++steps;
-      const double step = v - prev;
-      if (!(step > 0.0) || std::abs(step - nominal) > 0.1 * nominal) ++rough;
-    }
-    prev = v;
-    have_prev = true;
+    double nanos = 0.0;
+    if (map_.time_nanos >= 0 && text::parseDouble(f[map_.time_nanos], nanos) != text::NumberStatus::Ok) continue;
+    // In the time column's unit (a split stamp's seconds are seconds).
+    stamps.push_back(v + nanos * 1e-9 / map_.columns[static_cast<std::size_t>(map_.time)].to_si);
   }
+  return stamps;
+}
+
+void CsvReader::guessTimeUnit(const std::string& path, const std::string& name) {
+  ColumnSpec& time = map_.columns[static_cast<std::size_t>(map_.time)];
+  std::vector<double> steps;
+  const std::vector<double> stamps = firstStamps(path, 201);
+  for (std::size_t k = 1; k < stamps.size(); ++k)
+    if (stamps[k] > stamps[k - 1]) steps.push_back(stamps[k] - stamps[k - 1]);
+  if (steps.empty()) return;
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  const double step = steps[steps.size() / 2];
+  const TimeUnitGuess g = timeUnitFromStep(step);
+  if (g.to_si == 1.0) return;
+  time.to_si = g.to_si;
+  char text[160];
+  std::snprintf(text, sizeof text, " has no unit: its typical step of %.4g reads as %s (%.4g Hz)", step, g.name,
+                1.0 / (step * g.to_si));
+  warn({path, data_line_ > 1 ? data_line_ - 1 : 0, 0, "time column '" + text::echo(name) + text});
+}
+
+bool CsvReader::stampsTooRough(const std::string& path, double rate_hz) {
+  const double nominal = 1.0 / rate_hz;
+  const double to_si = map_.columns[static_cast<std::size_t>(map_.time)].to_si;
+  const std::vector<double> stamps = firstStamps(path, 10001);
+  std::size_t rough = 0;
+  for (std::size_t k = 1; k < stamps.size(); ++k) {
+    const double step = (stamps[k] - stamps[k - 1]) * to_si;
+    if (!(step > 0.0) || std::abs(step - nominal) > 0.1 * nominal) ++rough;
+  }
+  const std::size_t steps = stamps.size() > 1 ? stamps.size() - 1 : 0;
   return steps > 0 && static_cast<double>(rough) > 0.01 * static_cast<double>(steps);
 }
 

@@ -40,6 +40,10 @@ class CsvReader : public TextSampleReader {
   // With a sample rate and a time column: true when the stamps of the first rows are too coarse or
   // irregular for it (more than 1 % of the steps repeat a stamp or are off 1/rate by over 10 %).
   bool stampsTooRough(const std::string& path, double rate_hz);
+  // The first `count` time stamps as the file writes them (before any unit).
+  std::vector<double> firstStamps(const std::string& path, std::size_t count) const;
+  // A time column without a unit: seconds, or ms / us / ns by its step (timeUnitFromStep), said once.
+  void guessTimeUnit(const std::string& path, const std::string& name);
 
   ColumnMap map_;
   TextLineParser parser_;  // parses the rows with map_: the same code as the live text source

@@ -77,6 +77,7 @@ ImportPreview previewImport(const std::string& path, const ReaderOptions& option
   names.resize(width);
   for (std::size_t c = 0; c < width; ++c)
     if (names[c].empty()) names[c] = "column " + std::to_string(c + 1);
+  std::vector<bool> unit_named(width, false);  // by the header or an override
   // Each column alone, so one unmappable column does not hide what the others are.
   UnitOverrides units{options.time_unit, options.gyro_unit, options.accel_unit, true};
   for (std::size_t c = 0; c < width; ++c) {
@@ -89,10 +90,19 @@ ImportPreview previewImport(const std::string& path, const ReaderOptions& option
     if (!one.columns.empty()) {
       col.quantity = one.columns[0].quantity;
       col.axis = one.columns[0].axis;
+      unit_named[c] = one.columns[0].has_unit;
     }
     col.unit = unitOf(names[c]);
     if (col.unit.empty()) col.unit = siUnit(col.quantity);
     p.columns.push_back(col);
+  }
+  // Where the columns map as a whole, that decides (of two clocks, the one the reader takes).
+  {
+    ColumnMap whole;
+    std::string why;
+    if (mapColumns(names, units, options.g_m_s2, whole, why) && whole.columns.size() == width)
+      for (std::size_t c = 0; c < width; ++c)
+        if (whole.columns[c].quantity == Quantity::Ignore) p.columns[c].quantity = Quantity::Ignore;
   }
   // The rate the stamps give (median step), and where gravity lies.
   for (std::size_t c = 0; c < width; ++c) {
@@ -104,11 +114,17 @@ ImportPreview previewImport(const std::string& path, const ReaderOptions& option
     }
     if (!steps.empty()) {
       std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+      const double step = steps[steps.size() / 2];
       double to_s = 1.0;
+      if (!unit_named[c]) {
+        const TimeUnitGuess g = timeUnitFromStep(step);  // as the reader reads it
+        p.columns[c].unit = g.name;
+        to_s = g.to_si;
+      }
       if (p.columns[c].unit == "ms") to_s = 1e-3;
       if (p.columns[c].unit == "us") to_s = 1e-6;
       if (p.columns[c].unit == "ns") to_s = 1e-9;
-      p.stamp_rate_hz = 1.0 / (steps[steps.size() / 2] * to_s);
+      p.stamp_rate_hz = 1.0 / (step * to_s);
     }
   }
   double mean[3] = {0, 0, 0};

@@ -32,16 +32,23 @@ bool looksLikeDmu(const std::string& head) {
   return false;
 }
 
-// Number of fields of `line` when all are numbers, else 0.
+// Number of fields of a data row, else 0. A data row starts with a number and is mostly numbers: a
+// published log may carry text cells in columns this product ignores (rostopic's frame_id).
 std::size_t numericFields(std::string_view line) {
-  std::string_view f[64];
-  const std::size_t n = text::splitFields(text::trim(line), f, 64);
-  if (n == 0 || n > 64) return 0;
+  constexpr std::size_t kMax = 256;
+  std::string_view f[kMax];
+  const std::size_t n = text::splitFields(text::trim(line), f, kMax);
+  if (n == 0 || n > kMax) return 0;
   double v;
+  std::size_t numbers = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (text::parseDouble(f[i], v) == text::NumberStatus::NotANumber) return 0;
+    if (text::parseDouble(f[i], v) == text::NumberStatus::NotANumber) {
+      if (i == 0) return 0;
+    } else {
+      ++numbers;
+    }
   }
-  return n;
+  return 2 * numbers > n ? n : 0;
 }
 }  // namespace
 

@@ -45,6 +45,11 @@ TextLineParser::Result TextLineParser::parse(std::string_view t, ImuSample& s, s
   // The stamp, or the counter that stands for it (text_sample_reader.hpp, TimeBase).
   const int time_column = map_.time >= 0 ? map_.time : map_.counter;
   if (time_column >= 0 && !number(time_column, v[0], false)) return Result::Bad;
+  if (map_.time_nanos >= 0 && map_.time >= 0) {
+    double nanos = 0.0;
+    if (!number(map_.time_nanos, nanos, false)) return Result::Bad;
+    v[0] += nanos;
+  }
   for (int i = 0; i < 3; ++i) {
     if (!number(map_.angular[static_cast<std::size_t>(i)], v[1 + i], false)) return Result::Bad;
   }
