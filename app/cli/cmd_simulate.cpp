@@ -26,7 +26,7 @@ Simulates an IMU on a test cart with exact increments from an analytic trajector
 WGS-84 earth, adds the errors of an IMU model, and writes the samples and (optionally) their truth.
 
 options:
-  --scenario NAME      static, seed_push, yaw360, pitch360, rectangle, mixed, multi_position
+  --scenario NAME      static, seed_push, yaw360, pitch360, rectangle, mixed, robot, multi_position
                        (required; see docs/simulator.md)
   --imu PRESET         ideal, imu300cc (default), adis16488
   --rate HZ            sample rate (default 207)

@@ -45,6 +45,7 @@ void applyMotionProfile(MotionProfile profile, PipelineOptions& o) {
   o.zupt_lookahead_s = 0.0;
   o.detector = detectorDefaults(profile);
   o.detector_from_rest = true;
+  o.levelled_tilt_prior = true;
   o.aiding_options.zaru_after_s = kStanding_s;
   o.aiding_options.zupt_sigma_m_s = kStanceSpeed_m_s / std::sqrt(3.0);
   o.aiding_options.zupt_onset_sigma_m_s = 0.0;

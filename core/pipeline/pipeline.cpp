@@ -5,6 +5,7 @@
 
 #include "core/calib/alignment.hpp"
 #include "core/nav/earth.hpp"
+#include "core/nav/gravity.hpp"
 #include "core/nav/rotation.hpp"
 
 namespace sd {
@@ -127,15 +128,21 @@ void Pipeline::levelFromRest() {
   out_.nav = vehicleNav(strapdown_.state());
   initial_out_.nav = out_.nav;
   r.attitude = eulerFromDcm(out_.nav.C_n_b);
-  if (a.level_ok && options_.aiding != AidingMode::None) {
+  if (a.level_ok && options_.aiding != AidingMode::None && options_.levelled_tilt_prior) {
     // The levelled tilt is as good as the accelerometer bias: tell the filter so (its noise part is
     // the mean's standard error). Without it the first turns split a tilt/bias error by their priors;
     // x-io's long walk climbed 0.21 m, 0.05 m with it (docs/validation.md). With the mount estimated
     // the IMU's tilt is still what levelling measured: the mount's pitch prior stays with the mount.
+    // Not for a wheeled vehicle (PipelineOptions::levelled_tilt_prior).
     Eigen::Vector3d sq = Eigen::Vector3d::Zero();
     for (const auto& s : rest_) sq += (s.dvel_m_s / s.dt_s - r.mean_f_b_m_s2).cwiseAbs2();
     const double n = static_cast<double>(rest_.size());
-    const double g = r.mean_f_b_m_s2.norm();
+    // The gravity of the filter's error model (its -[g x] phi), not the measured |f|: with the
+    // measured one (an accelerometer scale error or z bias puts it 0.1-1 % off) the prior's
+    // unobservable tilt/bias direction is not the dynamics' one, the ZUPTs at rest then "learn" the
+    // split from noise, the tilt wanders 1-3 deg while still, and a turn after it shows the wrong
+    // split as a 1 m/s^2 residual: a robot turning 180 deg on the spot never stopped again.
+    const double g = normalGravity(std::sin(start.lat_rad), start.height_m, options_.strapdown.gravity);
     filter_.levelledTiltPrior(start.C_n_b, g, std::sqrt(sq.sum() / 3.0 / ((n - 1.0) * n)) / g);
     if (smoother_) smoother_->setStartCovariance(filter_.covariance());
   }

@@ -78,6 +78,16 @@ struct PipelineOptions {
   // `user_yaw` (then, and when infeasible, the initial yaw is kept).
   bool level_from_rest = false;
   bool user_yaw = false;
+  // After levelling, tell the filter that the levelled tilt and the accelerometer bias are one error
+  // (ErrorStateFilter::levelledTiltPrior: the split is unobservable until the body turns or tilts,
+  // with the bias prior's full range, 2.9 deg for 50 mg). Kept for a foot, which pitches tens of
+  // degrees every stride and so resolves it within the first strides. Not for a wheeled vehicle:
+  // level, it resolves the split only by turning, while its EKF, linearised about an attitude its
+  // own corrections keep moving, "learns" the split from noise at the stops (the tilt wandered
+  // 1-3 deg while still) and a turn of 180 deg then doubled the error into a ~1 m/s^2 residual that
+  // no stop passed again (robot scenario, 1 of 10 seeds ended 560 m off; rectangle, 1 of 10 58 m).
+  // With independent priors (InitialUncertainty) both are 10 of 10 (docs/aiding.md).
+  bool levelled_tilt_prior = false;
   std::string profile_name = "cart";  // the motion profile that set the defaults (motion_profile.hpp)
   // Added in quadrature to the filter's white-noise densities (measured or given): errors the profile's
   // motion adds that the filter does not model (e.g. scale errors on a foot's swing).

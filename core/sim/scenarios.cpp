@@ -63,7 +63,7 @@ void multiPosition(TrajectoryBuilder& b) {
 }  // namespace
 
 std::vector<std::string> scenarioNames() {
-  return {"static", "seed_push", "yaw360", "pitch360", "rectangle", "mixed", "multi_position"};
+  return {"static", "seed_push", "yaw360", "pitch360", "rectangle", "mixed", "robot", "multi_position"};
 }
 
 std::optional<Scenario> makeScenario(std::string_view name, const ScenarioOptions& o, std::string& error) {
@@ -110,6 +110,13 @@ std::optional<Scenario> makeScenario(std::string_view name, const ScenarioOption
     mixedRun(b);
     b.rest(kRestEnd_s);
     s.description = "pushes, turns, arcs, a ramp, tilts, a pitch loop and a rectangle lap";
+  } else if (name == "robot") {
+    b.rest(kRestStart_s);
+    for (int i = 0; i < 3; ++i) {
+      b.forward(1.68, 6.0).rest(1.0).rotate(yaw(degToRad(180.0)), 4.0).rest(1.0);
+    }
+    b.rest(kRestEnd_s - 1.0);
+    s.description = "three slow out-and-backs of 1.68 m, turning 180 deg on the spot";
   } else if (name == "multi_position") {
     b.rest(kRestStart_s);
     multiPosition(b);

@@ -8,6 +8,8 @@
 //   rectangle  10 s rest, laps x (10 m, 5 m, 10 m, 5 m sides at walking speed, each followed by a
 //              5 s stop with a 90 deg right turn on the spot in it), 10 s rest; 58 s a lap, 5 laps 308.5 s
 //   mixed      a longer run: pushes, turns on the spot, arcs, a ramp, tilts, a pitch loop, a rectangle lap
+//   robot      10 s rest, 3 x (1.68 m in 6 s, 1 s stop, 180 deg right turn on the spot in 4 s, 1 s stop),
+//              10 s rest: a small robot's out-and-back (55 s)
 //   multi_position  10 s rest, then 18 attitudes (roll/pitch up to 180/80 deg) each reached in 3 s and
 //              held 6 s, ending level: poses for multi-position accelerometer/gyro calibration (172 s)
 

@@ -76,7 +76,7 @@ TEST(CliSimulate, UsageErrorsNameTheOption) {
       {{"--scenario", "static"}, "missing required option --output"},
       {{"--scenario", "figure8", "--output", out},
        "--scenario: unknown scenario 'figure8' (expected one of static, seed_push, yaw360, pitch360, "
-       "rectangle, mixed, multi_position)"},
+       "rectangle, mixed, robot, multi_position)"},
       {{"--scenario", "static", "--imu", "fog", "--output", out},
        "--imu: expected one of ideal, imu300cc, adis16488, got 'fog'"},
       {{"--scenario", "static", "--rate", "0", "--output", out}, "--rate: expected 1 to 100000 Hz"},
