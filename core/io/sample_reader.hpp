@@ -57,6 +57,13 @@ class SampleReader {
     return true;
   }
   void warn(InputProblem p) { warnings_.add(std::move(p)); }
+  // `s` as next() will return it (in the body frame under an axes map): for checks that judge the
+  // body's axes, such as gravity's sign at the start.
+  ImuSample inBodyAxes(const ImuSample& s) const {
+    ImuSample b = s;
+    if (C_body_sensor_) applyAxes(b, *C_body_sensor_);
+    return b;
+  }
   void failOpen(std::string reason) {
     problems_.add({source_name_, 0, 0, std::move(reason)});
     stopped_on_error_ = true;

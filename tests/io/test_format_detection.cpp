@@ -85,6 +85,27 @@ TEST(FormatDetection, AxesAreAppliedByTheReaderOrRefused) {
   EXPECT_NE(error.find("reflection"), std::string::npos) << error;
 }
 
+TEST(FormatDetection, TheGravitySignCheckJudgesTheBodyAxes) {
+  // A level z-up unit, 1 s still at 100 Hz: upside down as written, upright once the axes map it.
+  std::string text = "time_s,gx,gy,gz,ax,ay,az\n";
+  for (int k = 0; k < 100; ++k) text += std::to_string(0.01 * k) + ",0,0,0,0.01,-0.02,9.8\n";
+  const std::string path = test::writeFile("d_sign_axes.csv", text);
+  auto warnings = [&](const std::string& axes) {
+    ReaderOptions o;
+    o.axes = axes;
+    std::string error, all;
+    auto r = openReader(path, o, error);
+    EXPECT_TRUE(r) << error;
+    ImuSample s;
+    while (r && r->next(s)) {
+    }
+    for (const auto& w : r->warnings().kept()) all += w.message() + "\n";
+    return all;
+  };
+  EXPECT_NE(warnings("").find("upside down"), std::string::npos);
+  EXPECT_EQ(warnings("x,-y,-z").find("upside down"), std::string::npos) << warnings("x,-y,-z");
+}
+
 TEST(FormatDetection, ReferenceDataWhenPresent) {
   const std::string inc = std::string(STRAPDOWN_SHARED_DIR) + "/data/navego-synthetic/imu2_increments.txt";
   const std::string rates = std::string(STRAPDOWN_SHARED_DIR) + "/data/navego-synthetic/imu2_rates.csv";

@@ -290,6 +290,7 @@ class PlotReduceTest : public QObject {
     axis.setRange(5.0, 6.0);
     plot.refresh();
     checkTime(5.0, 6.0, 0.2);   // 1 s / 6 = 0.17: step 0.2
+    QCOMPARE(plot.axes().xTitle(), QStringLiteral("time [s]"));
     // Log: data 0.01 .. 100 shown over [0.01 / 1.5, 100 x 1.5]: the five decades, labelled %g.
     const auto [llo, lhi] = logp.yRange();
     QVERIFY(std::abs(llo - 0.01 / 1.5) < 1e-6 && std::abs(lhi - 150.0) < 1e-3);
@@ -303,6 +304,38 @@ class PlotReduceTest : public QObject {
                                                  (std::log10(lhi) - std::log10(llo)) * larea.height();
       QVERIFY(std::abs(logp.axes().yTicks()[k].pos - expect) < 1e-6);
     }
+  }
+
+  // Stamps from a clock (a ROS or EuRoC log: seconds since 1970) are labelled from the first sample,
+  // on round steps of that elapsed time; "%.6g" of 1.6e9 s was "1.6e+09" on every tick.
+  void clockStampsAreLabelledFromTheFirstSample() {
+    const double t_first = 1600000000.25;
+    sd::ui::History h(1);
+    for (int i = 0; i <= 2000; ++i) {
+      const float v[1] = {static_cast<float>(i % 7)};
+      h.append(t_first + i * 0.01, v);
+    }
+    sd::ui::TimeAxis axis;
+    axis.setExtent(t_first, t_first + 20.0);
+    QCOMPARE(axis.labelOrigin(), t_first);
+    sd::ui::TimePlot plot(&axis, QStringLiteral("v"), QString());
+    plot.addSeries({QStringLiteral("a"), &h, 0, Qt::red});
+    plot.resize(800, 300);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.refresh();
+    const auto& xs = plot.axes().xTicks();
+    QCOMPARE(xs.size(), std::size_t{11});  // 0, 2, ..., 20 s after the first sample
+    const QRectF area = plot.chart()->plotArea();
+    for (std::size_t k = 0; k < xs.size(); ++k) {
+      QCOMPARE(xs[k].label.text(), QString::number(2 * static_cast<int>(k)));
+      const double t = t_first + (xs[k].pos - area.left()) / area.width() * 20.0;
+      QVERIFY(std::abs(t - (t_first + 2.0 * static_cast<double>(k))) < 1e-6);
+    }
+    QCOMPARE(plot.axes().xTitle(), QStringLiteral("time since the first sample [s]"));
+    sd::ui::TimeAxis run_clock;  // a run's own clock (a day in) keeps its stamps
+    run_clock.setExtent(86000.0, 86400.0);
+    QCOMPARE(run_clock.labelOrigin(), 0.0);
   }
 };
 

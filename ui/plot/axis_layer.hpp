@@ -79,27 +79,31 @@ class AxisLayer : public QGraphicsItem {
     update();
   }
   const QString& yTitle() const { return y_title_; }
+  const QString& xTitle() const { return x_title_; }
   // Value labels modulo m, in [0, m) (0: as they are): TimePlot::setValueModulus.
   void setLabelModulus(double m) {
     modulus_ = m;
     lo_ = hi_ = 0.0;  // relabel at the next setRanges
   }
-  // The time axis [t0, t1] (ticks on multiples of a round step, about 6 intervals, labels %.6g) and
-  // the value axis [lo, hi] over the plot area: linear with ticks on multiples of `step` labelled
-  // %.4g, or log10 (step ignored) with ticks on the decades labelled %g. Unchanged inputs cost nothing.
-  void setRanges(const QRectF& area, double t0, double t1, double lo, double hi, double step, bool log) {
+  // The time axis [t0, t1] (ticks on multiples of a round step of t - origin, about 6 intervals,
+  // labels %.6g of t - origin) and the value axis [lo, hi] over the plot area: linear with ticks on
+  // multiples of `step` labelled %.4g, or log10 (step ignored) with ticks on the decades labelled %g.
+  // Unchanged inputs cost nothing.
+  void setRanges(const QRectF& area, double t0, double t1, double lo, double hi, double step, bool log,
+                 double origin = 0.0) {
     const bool new_area = area != area_;
     if (new_area) {
       prepareGeometryChange();
       area_ = area;
     }
-    if (new_area || t0 != t0_ || t1 != t1_) {
+    if (new_area || t0 != t0_ || t1 != t1_ || origin != origin_) {
       t0_ = t0;
       t1_ = t1;
+      origin_ = origin;
       x_.clear();
       if (t1 > t0)
-        for (double t : linearTicks(t0, t1, niceStep(t1 - t0, 6)))
-          x_.push_back({area.left() + (t - t0) / (t1 - t0) * area.width(), label(QString::asprintf("%.6g", t))});
+        for (double u : linearTicks(t0 - origin, t1 - origin, niceStep(t1 - t0, 6)))
+          x_.push_back({area.left() + (u + origin - t0) / (t1 - t0) * area.width(), label(QString::asprintf("%.6g", u))});
       update();
     }
     if (new_area || lo != lo_ || hi != hi_ || step != step_ || log != log_) {
@@ -174,7 +178,7 @@ class AxisLayer : public QGraphicsItem {
   }
   QRectF area_;
   double left_ = 66, bottom_ = 38;
-  double t0_ = 0, t1_ = 0, lo_ = 0, hi_ = 0, step_ = 0, modulus_ = 0;
+  double t0_ = 0, t1_ = 0, origin_ = 0, lo_ = 0, hi_ = 0, step_ = 0, modulus_ = 0;
   bool log_ = false;
   std::vector<Tick> x_, y_;
   std::vector<double> values_;

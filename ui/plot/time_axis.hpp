@@ -3,6 +3,7 @@
 // move all of them. Holds the data extent and whether the view follows it (full view).
 
 #include <QObject>
+#include <cmath>
 
 namespace sd::ui {
 
@@ -13,6 +14,10 @@ class TimeAxis : public QObject {
   double start() const { return t0_; }
   double end() const { return t1_; }
   bool full() const { return full_; }
+  // What time labels count from: 0, or the first sample's time when that is a clock's (a ROS or EuRoC
+  // log stamps in seconds since 1970: "1.6e+09" on every tick says nothing).
+  double labelOrigin() const { return std::abs(ext0_) >= kClockTime_s ? ext0_ : 0.0; }
+  static constexpr double kClockTime_s = 1e5;  // > a day: no run's own clock starts there
   // New data extent; a full view follows it.
   void setExtent(double t0_s, double t1_s);
   void setRange(double t0_s, double t1_s);

@@ -312,7 +312,13 @@ void TimePlot::refresh() {
     }
   }
   have_y_ = true;
-  axes_->setRanges(area, t0, t1, y_lo_, y_hi_, y_step_, log_y_);
+  const double origin = axis_->labelOrigin();
+  if (origin != label_origin_) {
+    label_origin_ = origin;
+    axes_->setTitles(origin != 0.0 ? QStringLiteral("time since the first sample [s]") : QStringLiteral("time [s]"),
+                     axes_->yTitle());
+  }
+  axes_->setRanges(area, t0, t1, y_lo_, y_hi_, y_step_, log_y_, origin);
   // The y range shown, for the pixel mapping below (log axes map log10 linearly).
   const double y_lo = log_y_ ? std::log10(y_lo_) : y_lo_, y_hi = log_y_ ? std::log10(y_hi_) : y_hi_;
   // Data to chart pixels, as Qt Charts maps its own series (XYDomain: linear in x and in y or log10 y).
@@ -443,7 +449,7 @@ void TimePlot::updateReadout() {
     plain += b.spec.name + QLatin1Char(' ') + value + QLatin1Char(' ');
   }
   if (have_t) {
-    const QString head = QStringLiteral("%1 s &nbsp;").arg(t, 0, 'f', 2);
+    const QString head = QStringLiteral("%1 s &nbsp;").arg(t - axis_->labelOrigin(), 0, 'f', 2);
     QString tail = unit_.isEmpty() ? QString() : QStringLiteral("[%1]").arg(unit_);
     if (extra_readout_) tail += QStringLiteral("&nbsp;&nbsp;") + extra_readout_(t);
     parts.insert(parts.begin(), {QColor(), display(head)});

@@ -121,6 +121,7 @@ class TimePlot : public QChartView {
   bool dark_ = false;
   double min_y_span_ = 1e-6;
   double modulus_ = 0.0;
+  double label_origin_ = 0.0;  // what the time labels count from (TimeAxis::labelOrigin)
   bool wrapped_ = false;  // the last refresh drew the angle wrapped (it turned more than modulus_ in view)
   std::vector<Bound> series_;
   TraceLayer* traces_;
