@@ -62,7 +62,7 @@ bool DmuFileReader::read(ImuSample& out) {
       // Under StopAtFirst, samples after the first rejected byte are not delivered.
       if (decoder_.lastByteOffset() > stop_offset_) break;
       std::string warning;
-      if (sign_check_.add(inBodyAxes(out), warning)) warn({source_name_, 0, decoder_.lastByteOffset(), warning});
+      if (!sign_check_.done() && sign_check_.add(inBodyAxes(out), warning)) warn({source_name_, 0, decoder_.lastByteOffset(), warning});
       return true;
     }
     if (!readChunk()) break;

@@ -116,11 +116,7 @@ ImportPreview previewImport(const std::string& path, const ReaderOptions& option
       std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
       const double step = steps[steps.size() / 2];
       double to_s = 1.0;
-      if (!unit_named[c]) {
-        const TimeUnitGuess g = timeUnitFromStep(step);  // as the reader reads it
-        p.columns[c].unit = g.name;
-        to_s = g.to_si;
-      }
+      if (!unit_named[c]) p.columns[c].unit = timeUnitFromStep(step).name;  // as the reader reads it
       if (p.columns[c].unit == "ms") to_s = 1e-3;
       if (p.columns[c].unit == "us") to_s = 1e-6;
       if (p.columns[c].unit == "ns") to_s = 1e-9;

@@ -152,7 +152,7 @@ void TextSampleReader::finish(Row_& r) {
   seq_.finish(s, rates_, gap);
   if (!gap.empty()) warn({source_name_, r.line, r.offset, gap});
   std::string warning;
-  if (sign_check_ && sign_check_->add(inBodyAxes(s), warning)) warn({source_name_, r.line, r.offset, warning});
+  if (sign_check_ && !sign_check_->done() && sign_check_->add(inBodyAxes(s), warning)) warn({source_name_, r.line, r.offset, warning});
 }
 
 bool TextSampleReader::read(ImuSample& out) {

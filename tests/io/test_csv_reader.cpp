@@ -2,17 +2,13 @@
 
 #include "core/io/csv_reader.hpp"
 #include "core/io/reader_factory.hpp"
+#include "tests/io/read_all.hpp"
 #include "tests/test_util.hpp"
 
 using namespace sd;
 
 namespace {
-std::vector<ImuSample> readAll(SampleReader& r) {
-  std::vector<ImuSample> out;
-  ImuSample s;
-  while (r.next(s)) out.push_back(s);
-  return out;
-}
+using test::readAll;
 std::unique_ptr<SampleReader> open(const std::string& path, ReaderOptions o, std::string& error) {
   o.format = "csv";
   return openReader(path, o, error);

@@ -3,6 +3,7 @@
 #include "core/io/dmu_file_reader.hpp"
 #include "core/io/reader_factory.hpp"
 #include "tests/io/dmu_test_stream.hpp"
+#include "tests/io/read_all.hpp"
 #include "tests/test_util.hpp"
 
 using namespace sd;
@@ -11,12 +12,7 @@ namespace {
 std::string writeBytes(const std::string& name, const std::vector<std::uint8_t>& b) {
   return test::writeFile(name, std::string(b.begin(), b.end()));
 }
-std::vector<ImuSample> readAll(SampleReader& r) {
-  std::vector<ImuSample> out;
-  ImuSample s;
-  while (r.next(s)) out.push_back(s);
-  return out;
-}
+using test::readAll;
 }  // namespace
 
 TEST(DmuFileReader, ReadsARecordingAndReportsByteOffsets) {

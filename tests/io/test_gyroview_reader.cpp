@@ -2,6 +2,7 @@
 
 #include "core/io/gyroview_reader.hpp"
 #include "core/io/reader_factory.hpp"
+#include "tests/io/read_all.hpp"
 #include "tests/test_util.hpp"
 
 using namespace sd;
@@ -11,12 +12,7 @@ const std::string kHeader =
     "GyroView data file\nIMU300CC-100 serial 0123\nscaled sensor mode\n\ndate 2003-04-01\n"
     "columns\nroll pitch yaw ax ay az temp time\n-----\n";
 
-std::vector<ImuSample> readAll(SampleReader& r) {
-  std::vector<ImuSample> out;
-  ImuSample s;
-  while (r.next(s)) out.push_back(s);
-  return out;
-}
+using test::readAll;
 // n rows of a still, level Crossbow unit (+1 g on z in the file) at 207 Hz, z reading `az_g`.
 std::string stillRows(int n, double az_g = 1.0) {
   std::string s;

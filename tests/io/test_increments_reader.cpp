@@ -2,17 +2,13 @@
 
 #include "core/io/increments_reader.hpp"
 #include "core/io/sample_writer.hpp"
+#include "tests/io/read_all.hpp"
 #include "tests/test_util.hpp"
 
 using namespace sd;
 
 namespace {
-std::vector<ImuSample> readAll(SampleReader& r) {
-  std::vector<ImuSample> out;
-  ImuSample s;
-  while (r.next(s)) out.push_back(s);
-  return out;
-}
+using test::readAll;
 }  // namespace
 
 TEST(IncrementsReader, ReadsRowsAndInfersTheFirstInterval) {

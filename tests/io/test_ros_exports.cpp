@@ -6,17 +6,13 @@
 #include "core/io/csv_columns.hpp"
 #include "core/io/import_preview.hpp"
 #include "core/io/reader_factory.hpp"
+#include "tests/io/read_all.hpp"
 #include "tests/test_util.hpp"
 
 using namespace sd;
 
 namespace {
-std::vector<ImuSample> readAll(SampleReader& r) {
-  std::vector<ImuSample> out;
-  ImuSample s;
-  while (r.next(s)) out.push_back(s);
-  return out;
-}
+using test::readAll;
 
 // Two rows 5 ms apart (200 Hz) by the message stamps; the recording times jitter by milliseconds.
 const std::string kRostopic =
