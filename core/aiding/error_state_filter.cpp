@@ -199,6 +199,7 @@ void ErrorStateFilter::beginEpoch() {
   acc_dtheta_b_.setZero();
   acc_samples_ = 0;
   acc_all_zupt_ = true;
+  acc_turn_rad_ = 0.0;
 }
 
 bool ErrorStateFilter::step(NavState& nav, const EpochEarth& earth, const ImuSample& s, bool zupt) {
@@ -210,11 +211,17 @@ bool ErrorStateFilter::step(NavState& nav, const EpochEarth& earth, const ImuSam
   // C_n_b Omega(dtheta): column 3i + j couples dK(i, j), i.e. C_n_b column i times dtheta_j.
   for (int i = 0; i < 3; ++i) acc_scale_.middleCols<3>(3 * i) += nav.C_n_b.col(i) * s.dtheta_rad.transpose();
   acc_dtheta_b_ += s.dtheta_rad;
+  acc_turn_rad_ += s.dtheta_rad.norm();
   ++acc_samples_;
-  acc_all_zupt_ = acc_all_zupt_ && zupt;
+  // A changed verdict closes the epoch, which keeps the verdict of its earlier samples.
+  const bool verdict_changed = acc_samples_ > 1 && zupt != last_zupt_;
+  last_zupt_ = zupt;
+  if (!verdict_changed) acc_all_zupt_ = acc_all_zupt_ && zupt;
   last_earth_ = earth;
-  // Close the epoch at the sample nearest the interval.
-  if (acc_dt_s_ + 0.5 * dt < options_.covariance_interval_s) return false;
+  // Close the epoch at the sample nearest the interval, or sooner (the header's "Covariance epochs").
+  if (acc_dt_s_ + 0.5 * dt < options_.covariance_interval_s && acc_turn_rad_ < options_.epoch_turn_rad &&
+      !verdict_changed)
+    return false;
   predict(earth);
   measure(nav, earth);
   r_begin_n_m_ = positionFromOrigin(nav, origin_, earth);

@@ -35,7 +35,14 @@
 // Covariance epochs: the mechanization runs at the sample rate; the covariance is propagated, and the
 // measurements applied, once per `covariance_interval_s` over the accumulated interval (the couplings
 // averaged over it). A cart's error dynamics are slow against 20 ms, and it cuts the cost per sample
-// by the number of samples per epoch.
+// by the number of samples per epoch. An epoch closes sooner where that average would not hold:
+//  - once the sensor has turned `epoch_turn_rad` in it: the mean C_n_b of a turning interval is not a
+//    rotation, and a foot's swing turns up to 10 rad/s, 0.2 rad in 20 ms;
+//  - where the stop verdict changes: an epoch counts as a stop only if all its samples are, so a
+//    stance's first and last 20 ms got no ZUPT, a third of a 0.1-0.3 s stance. The epoch then closes at
+//    the first sample of the new verdict and keeps the old one (a ZUPT at a stance's end includes the
+//    first moving sample, 2.5 ms at 400 Hz).
+// x-io's walks (docs/validation.md): 0.151 / 0.374 m without either, 0.116 / 0.283 m with both.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -84,6 +91,7 @@ struct AidingOptions {
   // wrecking attitude and biases.
   double zupt_gate_chi2 = 21.1;  // chi2(3) 99.99 %
   double covariance_interval_s = 0.02;  // 0: every sample
+  double epoch_turn_rad = 0.01;         // an epoch also closes once the sensor turned this far in it
   // The IMU's pitch and yaw on the vehicle as two more error states (`--mount-rpy auto`), observed
   // through the NHC: a yaw offset puts V dpsi into the lateral velocity the constraint sees, a pitch
   // offset V dtheta into the vertical. Roll on the vehicle is not observable that way and stays as
@@ -232,6 +240,8 @@ class ErrorStateFilter {
   Eigen::Vector3d r_begin_n_m_ = Eigen::Vector3d::Zero();  // position from the origin at the epoch's start
   std::uint32_t acc_samples_ = 0;
   bool acc_all_zupt_ = true;
+  double acc_turn_rad_ = 0.0;  // sum of |dtheta|: how far the sensor turned in the epoch
+  bool last_zupt_ = false;     // the previous sample's stop verdict
   EpochEarth last_earth_;
 };
 
