@@ -37,7 +37,8 @@ inline constexpr const char* kInputOptionsHelp =
   --accel-unit U       csv: m/s^2, g or mg for the acceleration columns
   --axes SPEC          sensor -> body (forward-right-down) axes: for body x,y,z the sensor axis with
                        sign, e.g. x,-y,-z for a z-up sensor (body y = -sensor y, body z = -sensor z);
-                       rotations only (a reflection is refused); applied to rates and accelerations
+                       rotations only (a reflection is refused); applied to rates and accelerations;
+                       not to a run folder (its samples are in body axes already)
   --sample-rate HZ     csv: the nominal sample rate. Time then comes from the row index when the file
                        has no time column, from a sample counter column (PacketCounter, index, seq;
                        never taken as a time), or when the stamps are coarser or more irregular than

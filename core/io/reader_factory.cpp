@@ -146,7 +146,16 @@ std::unique_ptr<SampleReader> openReader(const std::string& input, const ReaderO
   };
   std::string format = options.format;
   // A recorded run is a folder (docs/run-format.md); its samples are read back losslessly.
-  if (format == "run" || (format == "auto" && isRunFolder(path))) return withAxes(openRunReader(path, error, options.policy));
+  if (format == "run" || (format == "auto" && isRunFolder(path))) {
+    // Its samples are in body axes already (the recorder applied the source's map; run.json names it),
+    // as the window reads it: a second map would turn them again.
+    if (C_body_sensor) {
+      error = named(path) + ": a run folder's samples are in body axes already (its run.json names the map "
+              "they were recorded with); --axes maps a sensor file";
+      return nullptr;
+    }
+    return openRunReader(path, error, options.policy);
+  }
   // The system's reason before any reader guesses (a directory would read as an empty file).
   if (const std::string why = unreadableReason(path); !why.empty()) {
     error = path + (why == "is a directory" ? ": is a directory, not a run folder (no run.json in it)" : ": cannot open: " + why);

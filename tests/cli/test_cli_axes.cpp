@@ -7,6 +7,7 @@
 
 #include "app/cli/commands.hpp"
 #include "tests/cli_test_util.hpp"
+#include "tests/run_test_util.hpp"
 #include "tests/test_util.hpp"
 
 using namespace sd;
@@ -62,4 +63,19 @@ TEST(CliAxes, EveryReadingCommandRefusesAReflectionNamingTheSpec) {
   const auto r = runCli({"detect", input, "--axes", "x,-q,-z"});
   EXPECT_EQ(r.code, cli::kExitUsage);
   EXPECT_NE(r.err.find("'q'"), std::string::npos) << r.err;
+}
+
+// A run folder's samples are in body axes already (the recorder applied the map): --axes on one is
+// refused, as the window greys the field for it, instead of turning the samples a second time.
+TEST(CliAxes, ARunFolderIsNotMappedAgain) {
+  const std::string run = test::writeSimulatedRun("axes_run");
+  for (const char* command : {"process", "detect", "convert"}) {
+    std::vector<std::string> argv = {command, run, "--axes", "x,-y,-z"};
+    if (std::string(command) == "convert") argv.insert(argv.end(), {"--output", test::scratchPath("axes_run.csv")});
+    const auto r = runCli(argv);
+    EXPECT_EQ(r.code, 1) << command << ": " << r.err;
+    EXPECT_NE(r.err.find(run + ": a run folder's samples are in body axes already"), std::string::npos)
+        << command << ": " << r.err;
+  }
+  EXPECT_EQ(runCli({"detect", run}).code, 0);  // without --axes it reads
 }
