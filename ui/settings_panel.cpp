@@ -11,6 +11,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <cmath>
@@ -269,6 +270,14 @@ void SettingsPanel::onEdited() {
   // Fixed thresholds are the variance detector's (Seed has the report's, GLRT its noise sigmas). The
   // foot profile sets its own detector (a GLRT on 20 ms with a stance-motion allowance).
   const bool cart = profile() == MotionProfile::Cart;
+  if (cart != kind_->isEnabled()) {
+    // The box shows the detector that runs: the foot's own GLRT while greyed, the operator's cart
+    // choice back when the profile returns to cart.
+    const QSignalBlocker block(kind_);
+    if (!cart) cart_kind_index_ = kind_->currentIndex();
+    kind_->setCurrentIndex(cart ? cart_kind_index_
+                                : kind_->findData(static_cast<int>(detectorDefaults(profile()).kind)));
+  }
   const bool variance = kind_->currentData().toInt() == static_cast<int>(DetectorKind::Variance);
   kind_->setEnabled(cart);
   window_->setEnabled(cart);
@@ -280,6 +289,8 @@ void SettingsPanel::onEdited() {
   status_->setText(why.isEmpty() ? QString() : QStringLiteral("Not re-run: ") + why);
   if (why.isEmpty()) Q_EMIT changed();
 }
+
+int SettingsPanel::cartKindIndex() const { return kind_->isEnabled() ? kind_->currentIndex() : cart_kind_index_; }
 
 MotionProfile SettingsPanel::profile() const { return static_cast<MotionProfile>(profile_->currentData().toInt()); }
 
@@ -302,6 +313,7 @@ std::optional<PipelineOptions> SettingsPanel::options() const {
   o.aiding_options.estimate_mount = estimate_mount_->isEnabled() && estimate_mount_->isChecked();
   o.residual.false_alarm = number(false_alarm_);
   if (profile() == MotionProfile::Foot) {
+    o.detector.false_alarm = o.residual.false_alarm;  // the field is the detector's that runs: the GLRT's
     o.gyro_bias_rad_s = gyro_bias_rad_s_;
     o.accel_bias_m_s2 = accel_bias_m_s2_;
     return o;
@@ -410,7 +422,7 @@ void SettingsPanel::save(QSettings& s) const {
   s.setValue(QStringLiteral("axes"), axesSpec());
   s.setValue(QStringLiteral("profile"), profile_->currentData());
   s.setValue(QStringLiteral("level_from_rest"), auto_level_->isChecked());
-  s.setValue(QStringLiteral("detector"), kind_->currentData());
+  s.setValue(QStringLiteral("detector"), kind_->itemData(cartKindIndex()));
   s.setValue(QStringLiteral("window"), window_->value());
   s.setValue(QStringLiteral("multiplier"), multiplier_->value());
   s.setValue(QStringLiteral("residual_window"), residual_window_->value());

@@ -103,6 +103,8 @@ class SettingsPanel : public QWidget {
   QCheckBox *estimate_mount_, *auto_level_;
   QLineEdit* var_[6];
   QComboBox *aiding_, *profile_, *kind_, *threshold_mode_;
+  int cart_kind_index_ = 0;  // the operator's cart detector while a profile shows its own
+  int cartKindIndex() const;
   QPushButton *level_, *gyrocompass_, *clear_calibration_;
   QLabel *align_status_, *calibration_;
   Eigen::Vector3d gyro_bias_rad_s_ = Eigen::Vector3d::Zero();

@@ -288,6 +288,7 @@ void applyJournal(const SessionJournal& j, PipelineOptions& o) {
   }
   if (j.detector && j.detector->profile == "foot") {
     applyMotionProfile(MotionProfile::Foot, o);  // as the window's panel: the profile sets the detector
+    if (j.aiding) o.detector.false_alarm = j.aiding->false_alarm;  // and its false-alarm field is the GLRT's
   } else if (j.detector) {
     const JournalDetector& d = *j.detector;
     o.detector.kind = d.kind;

@@ -235,6 +235,9 @@ TEST(RunJournal, AJournaledFootProfileIsTheProfileTheRunIsProcessedWith) {
     d.text("profile", "foot").text("detector", "glrt").integer("window", 17).number("multiplier", 2.45);
     d.flag("thresholds_from_rest", true);
     ASSERT_TRUE(j.append(d, 1.0));
+    JournalEntry a("aiding");  // the window's false-alarm field, which for the foot is the GLRT's
+    a.text("mode", "zupt").integer("residual_window", 31).number("false_alarm", 1e-5);
+    ASSERT_TRUE(j.append(a, 1.0));
   }
   SessionJournal j;
   std::string error;
@@ -246,6 +249,7 @@ TEST(RunJournal, AJournaledFootProfileIsTheProfileTheRunIsProcessedWith) {
   EXPECT_EQ(o.detector.window_s, foot.detector.window_s);
   EXPECT_FALSE(o.residual_detector);
   EXPECT_EQ(o.aiding_options.zaru_after_s, foot::kStanding_s);
+  EXPECT_EQ(o.detector.false_alarm, 1e-5);
 }
 
 TEST_F(JournaledRun, AppliedGyroBiasTurnsTheHeadingByBiasTimesDuration) {

@@ -247,6 +247,7 @@ class PanelsTest : public QObject {
     w.openFile(file_);
     QVERIFY(test_ui::waitRun(w, 0));
     QCOMPARE(w.lastRunOptions()->profile_name, std::string("cart"));
+    const int cart_kind = w.panel()->detectorBox()->currentData().toInt();
     const quint64 job = w.session()->job();
     w.panel()->setProfile(MotionProfile::Foot);
     QVERIFY(test_ui::waitRun(w, job));
@@ -261,8 +262,16 @@ class PanelsTest : public QObject {
     QCOMPARE(o.aiding_options.zaru_after_s, foot::kStanding_s);
     QVERIFY(!w.panel()->detectorBox()->isEnabled());
     QVERIFY(!w.panel()->field(QStringLiteral("var_gx"))->isEnabled());
+    // The greyed box names the detector that runs, and the live false-alarm field is that detector's.
+    QCOMPARE(w.panel()->detectorBox()->currentData().toInt(), static_cast<int>(DetectorKind::Glrt));
+    QCOMPARE(o.detector.false_alarm, foot.detector.false_alarm);
+    const quint64 foot_job = w.session()->job();
+    w.panel()->field(QStringLiteral("false_alarm"))->setText(QStringLiteral("1e-05"));
+    QVERIFY(test_ui::waitRun(w, foot_job));
+    QCOMPARE(w.lastRunOptions()->detector.false_alarm, 1e-5);
     w.panel()->setProfile(MotionProfile::Cart);
     QVERIFY(w.panel()->detectorBox()->isEnabled());
+    QCOMPARE(w.panel()->detectorBox()->currentData().toInt(), cart_kind);  // the operator's choice is back
   }
 
   void helpListsEveryShortcutAndErrorsOnce() {
