@@ -10,13 +10,23 @@
 namespace sd::test {
 
 // A file in a per-process scratch directory, removed with the directory at exit of the test binary.
+// A directory already named after this pid is a dead process's (pids are reused, and 1.5k stale ones
+// made a test find another run's folder where it wrote its own): it is emptied first.
 inline std::string scratchPath(const std::string& name) {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("strapdown-test-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return (dir / name).string();
+  static const struct Scratch {
+    std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("strapdown-test-" + std::to_string(::getpid()));
+    Scratch() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+      std::filesystem::create_directories(dir);
+    }
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  } scratch;
+  return (scratch.dir / name).string();
 }
 
 inline std::string writeFile(const std::string& name, const std::string& content) {
