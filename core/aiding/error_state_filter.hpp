@@ -46,6 +46,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 
 #include "core/aiding/imu_noise.hpp"
@@ -110,10 +111,32 @@ struct InitialUncertainty {
   double accel_bias_m_s2 = 0.5;     // 50 mg
 };
 
+// A covariance stored as its upper triangle: the smoother keeps one per epoch, and a foot's swings
+// close an epoch every sample or two (4.6 kB full, 2.4 kB packed).
+class PackedCovariance {
+ public:
+  PackedCovariance& operator=(const ErrorCovariance& P) {
+    std::size_t k = 0;
+    for (int j = 0; j < es::kStates; ++j)
+      for (int i = 0; i <= j; ++i) upper_[k++] = P(i, j);
+    return *this;
+  }
+  ErrorCovariance full() const {
+    ErrorCovariance P;
+    std::size_t k = 0;
+    for (int j = 0; j < es::kStates; ++j)
+      for (int i = 0; i <= j; ++i) P(i, j) = P(j, i) = upper_[k++];
+    return P;
+  }
+
+ private:
+  std::array<double, es::kStates * (es::kStates + 1) / 2> upper_{};
+};
+
 // The record of one covariance epoch, kept for the RTS smoother: the propagation that led into it
 // (couplings averaged over the interval), the covariance after its updates and the correction injected.
 struct FilterRecord {
-  ErrorCovariance P_post;
+  PackedCovariance P_post;
   Eigen::Matrix3d vel_att;     // d(e_v)/dt per phi: -[g_n x] and the earth-rate terms
   Eigen::Matrix3d v_cross;     // [v_n x], mean over the interval
   Eigen::Matrix3d r_cross;     // [r_n x], position from the origin, mean over the interval

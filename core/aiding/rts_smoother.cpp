@@ -63,14 +63,15 @@ std::vector<SmoothedEpoch> RtsSmoother::smooth() const {
   for (std::size_t k = n; k-- > 0;) {
     if (last_of_stretch[k]) {  // the forward estimate is the smoothed one
       e_next.setZero();
-      ps_next = keptBlock(records_[k].P_post);
+      const ErrorCovariance p = records_[k].P_post.full();
+      ps_next = keptBlock(p);
       e[k].setZero();
-      var[k] = records_[k].P_post.diagonal();
-      pos[k] = positionUncertainty(posAttBlock(records_[k].P_post), records_[k].r_n_m);
+      var[k] = p.diagonal();
+      pos[k] = positionUncertainty(posAttBlock(p), records_[k].r_n_m);
       continue;
     }
     const FilterRecord& next = records_[k + 1];  // holds the propagation k -> k+1
-    const ErrorCovariance& p = records_[k].P_post;
+    const ErrorCovariance p = records_[k].P_post.full();
     const ErrorCovariance phi_p = p + next.dt_s * applyErrorDynamics(next, p);  // Phi P = Cov(x_k+1, x_k)
     const KeptMatrix cross = keptBlock(phi_p);
     const KeptMatrix p_pred = keptBlock(propagateCovariance(next, p));

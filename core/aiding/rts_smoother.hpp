@@ -9,7 +9,8 @@
 // Outputs between two epochs were published before the next injection: their error runs from e_k
 // (just after epoch k) to e_{k+1} + dx_{k+1} (just before the injection at k+1), interpolated linearly
 // in sample count over the 20 ms epoch.
-// Memory: one FilterRecord (~5 kB) per covariance epoch; at 50 epochs/s a 5-minute run is ~75 MB.
+// Memory: one FilterRecord (~3.5 kB, its covariance packed) per covariance epoch; at 50 epochs/s (a
+// cart) a 5-minute run is ~50 MB. A foot's swings close an epoch every sample or two.
 
 #include <vector>
 
