@@ -62,7 +62,7 @@ void resetScalePrior(ErrorCovariance& P, double sigma) {
 // F * X for the F of a record (rows of sensor states are zero), for any number of columns: the
 // 24x24 covariance and the 24x2 cross-covariance with the mount.
 template <int Cols>
-Eigen::Matrix<double, es::kStates, Cols> errorDynamics(const FilterRecord& r,
+Eigen::Matrix<double, es::kStates, Cols> errorDynamics(const EpochPropagation& r,
                                                        const Eigen::Matrix<double, es::kStates, Cols>& X) {
   Eigen::Matrix<double, es::kStates, Cols> y;
   // The gyro error rate C_n_b (dbg + dK w_b): it turns the attitude, and the rotated-frame velocity
@@ -157,11 +157,11 @@ void ErrorStateFilter::compensate(ImuSample& s) const {
   s.dvel_m_s -= accel_bias_ * s.dt_s;
 }
 
-ErrorCovariance applyErrorDynamics(const FilterRecord& r, const ErrorCovariance& X) {
+ErrorCovariance applyErrorDynamics(const EpochPropagation& r, const ErrorCovariance& X) {
   return errorDynamics<es::kStates>(r, X);
 }
 
-ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance& P) {
+ErrorCovariance propagateCovariance(const EpochPropagation& r, const ErrorCovariance& P) {
   const ImuNoise& noise = r.noise;
   const double dt = r.dt_s;
   // Phi P Phi^T with Phi = I + F dt, as M = Phi P, then M Phi^T = M + dt (F M^T)^T.

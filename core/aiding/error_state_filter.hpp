@@ -46,7 +46,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <array>
 #include <cstdint>
 
 #include "core/aiding/imu_noise.hpp"
@@ -111,32 +110,9 @@ struct InitialUncertainty {
   double accel_bias_m_s2 = 0.5;     // 50 mg
 };
 
-// A covariance stored as its upper triangle: the smoother keeps one per epoch, and a foot's swings
-// close an epoch every sample or two (4.6 kB full, 2.4 kB packed).
-class PackedCovariance {
- public:
-  PackedCovariance& operator=(const ErrorCovariance& P) {
-    std::size_t k = 0;
-    for (int j = 0; j < es::kStates; ++j)
-      for (int i = 0; i <= j; ++i) upper_[k++] = P(i, j);
-    return *this;
-  }
-  ErrorCovariance full() const {
-    ErrorCovariance P;
-    std::size_t k = 0;
-    for (int j = 0; j < es::kStates; ++j)
-      for (int i = 0; i <= j; ++i) P(i, j) = P(j, i) = upper_[k++];
-    return P;
-  }
-
- private:
-  std::array<double, es::kStates * (es::kStates + 1) / 2> upper_{};
-};
-
-// The record of one covariance epoch, kept for the RTS smoother: the propagation that led into it
-// (couplings averaged over the interval), the covariance after its updates and the correction injected.
-struct FilterRecord {
-  PackedCovariance P_post;
+// What one covariance epoch's propagation used (couplings averaged over the interval) and the
+// correction injected at its end: the error dynamics of the filter and of the RTS smoother.
+struct EpochPropagation {
   Eigen::Matrix3d vel_att;     // d(e_v)/dt per phi: -[g_n x] and the earth-rate terms
   Eigen::Matrix3d v_cross;     // [v_n x], mean over the interval
   Eigen::Matrix3d r_cross;     // [r_n x], position from the origin, mean over the interval
@@ -149,6 +125,12 @@ struct FilterRecord {
   ImuNoise noise;              // process noise in force over the interval
   std::uint32_t samples = 0;   // outputs the epoch covers (the last is the one corrected)
   ErrorVector dx_injected = ErrorVector::Zero();  // the correction applied at this epoch
+};
+
+// The record of one covariance epoch, kept for the RTS smoother: its propagation and the covariance
+// after its updates.
+struct FilterRecord : EpochPropagation {
+  ErrorCovariance P_post;
 };
 
 class ErrorStateFilter {
@@ -269,9 +251,9 @@ class ErrorStateFilter {
 };
 
 // Sparse F * X for the F of a record (rows of sensor states are zero).
-ErrorCovariance applyErrorDynamics(const FilterRecord& r, const ErrorCovariance& X);
+ErrorCovariance applyErrorDynamics(const EpochPropagation& r, const ErrorCovariance& X);
 // Phi P Phi^T + Q over the record's interval, with Phi = I + F dt.
-ErrorCovariance propagateCovariance(const FilterRecord& r, const ErrorCovariance& P);
+ErrorCovariance propagateCovariance(const EpochPropagation& r, const ErrorCovariance& P);
 
 // 1 for every state, 0 for heading and the gyro z-row dK: the states no ZUPT, NHC or x/y ZARU corrects
 // (see the comments in the source); the smoother holds them too.

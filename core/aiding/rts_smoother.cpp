@@ -70,7 +70,7 @@ std::vector<SmoothedEpoch> RtsSmoother::smooth() const {
       pos[k] = positionUncertainty(posAttBlock(p), records_[k].r_n_m);
       continue;
     }
-    const FilterRecord& next = records_[k + 1];  // holds the propagation k -> k+1
+    const EpochPropagation& next = records_[k + 1];  // holds the propagation k -> k+1
     const ErrorCovariance p = records_[k].P_post.full();
     const ErrorCovariance phi_p = p + next.dt_s * applyErrorDynamics(next, p);  // Phi P = Cov(x_k+1, x_k)
     const KeptMatrix cross = keptBlock(phi_p);

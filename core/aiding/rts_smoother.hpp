@@ -9,14 +9,36 @@
 // Outputs between two epochs were published before the next injection: their error runs from e_k
 // (just after epoch k) to e_{k+1} + dx_{k+1} (just before the injection at k+1), interpolated linearly
 // in sample count over the 20 ms epoch.
-// Memory: one FilterRecord (~3.5 kB, its covariance packed) per covariance epoch; at 50 epochs/s (a
+// Memory: one record (~3.5 kB, its covariance packed) per covariance epoch; at 50 epochs/s (a
 // cart) a 5-minute run is ~50 MB. A foot's swings close an epoch every sample or two.
 
+#include <array>
 #include <vector>
 
 #include "core/aiding/error_state_filter.hpp"
 
 namespace sd {
+
+// A covariance stored as its upper triangle (2.4 kB, not 4.6): the smoother keeps one per epoch, and
+// a foot's swings close an epoch every sample or two.
+class PackedCovariance {
+ public:
+  void pack(const ErrorCovariance& P) {
+    std::size_t k = 0;
+    for (int j = 0; j < es::kStates; ++j)
+      for (int i = 0; i <= j; ++i) upper_[k++] = P(i, j);
+  }
+  ErrorCovariance full() const {
+    ErrorCovariance P;
+    std::size_t k = 0;
+    for (int j = 0; j < es::kStates; ++j)
+      for (int i = 0; i <= j; ++i) P(i, j) = P(j, i) = upper_[k++];
+    return P;
+  }
+
+ private:
+  std::array<double, es::kStates * (es::kStates + 1) / 2> upper_{};
+};
 
 struct SmoothedEpoch {
   ErrorVector error = ErrorVector::Zero();  // apply with applyCorrection (and add the sensor parts)
@@ -29,7 +51,7 @@ class RtsSmoother {
   void reserve(std::size_t n) { records_.reserve(n); }
   // Records in epoch order; the first is the epoch the filter started at.
   void add(const FilterRecord& r) {
-    records_.push_back(r);
+    records_.push_back(stored(r));
     outputs_ += r.samples;
   }
   // The filter restarted at a link gap (ErrorStateFilter::restart; `r` is its lastRecord() then, holding
@@ -39,15 +61,15 @@ class RtsSmoother {
     r.samples = 0;
     r.dx_injected.setZero();
     if (!records_.empty() && starts_.back() == records_.size() - 1) {
-      records_.back() = r;  // no epoch since the stretch began (a gap, then re-levelling at once)
+      records_.back() = stored(r);  // no epoch since the stretch began (a gap, then re-levelling at once)
       return;
     }
     if (!records_.empty()) starts_.push_back(records_.size());
-    records_.push_back(r);
+    records_.push_back(stored(r));
   }
   // The start epoch's covariance changed before any step (a start rest measured a sensor error).
   void setStartCovariance(const ErrorCovariance& P) {
-    if (records_.size() == 1) records_.front().P_post = P;
+    if (records_.size() == 1) records_.front().P_post.pack(P);
   }
   std::size_t epochs() const { return records_.size(); }
   // Outputs the records cover (the sum of their sample counts).
@@ -56,7 +78,15 @@ class RtsSmoother {
   std::vector<SmoothedEpoch> smooth() const;
 
  private:
-  std::vector<FilterRecord> records_;
+  struct Stored : EpochPropagation {
+    PackedCovariance P_post;
+  };
+  static Stored stored(const FilterRecord& r) {
+    Stored s{r, {}};
+    s.P_post.pack(r.P_post);
+    return s;
+  }
+  std::vector<Stored> records_;
   std::vector<std::size_t> starts_{0};  // first record of each stretch between restarts
   std::size_t outputs_ = 0;
 };

@@ -11,6 +11,7 @@
 #include "core/aiding/error_state_filter.hpp"
 #include "core/nav/rotation.hpp"
 #include "core/nav/strapdown.hpp"
+#include "tests/sample_util.hpp"
 
 using namespace sd;
 
@@ -28,13 +29,7 @@ NavState start() {
 
 // A sample of a sensor turning at `w_b` with specific force `f_b` (body FRD).
 ImuSample sample(double t_s, const Eigen::Vector3d& w_b, const Eigen::Vector3d& f_b) {
-  ImuSample s;
-  s.time_s = t_s;
-  s.dt_s = kDt_s;
-  s.gyro_rad_s = w_b;
-  s.accel_m_s2 = f_b;
-  rateToIncrement(s);
-  return s;
+  return test::rateSample(t_s, kDt_s, w_b, f_b);
 }
 
 // A swing-like motion: a 10 rad/s pitch-over about a wobbling axis, with the specific force of a foot

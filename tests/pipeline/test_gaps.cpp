@@ -15,22 +15,14 @@
 #include "core/sim/presets.hpp"
 #include "core/sim/scenarios.hpp"
 #include "core/sim/simulate.hpp"
+#include "tests/sample_util.hpp"
 
 using namespace sd;
 
 namespace {
 constexpr double kT = 1.0 / 207.0;
 
-ImuSample rateSample(double t, double dt, const Eigen::Vector3d& w, const Eigen::Vector3d& f, std::uint32_t flags = 0) {
-  ImuSample s;
-  s.time_s = t;
-  s.dt_s = dt;
-  s.gyro_rad_s = w;
-  s.accel_m_s2 = f;
-  rateToIncrement(s);
-  s.flags |= flags;
-  return s;
-}
+using test::rateSample;
 
 struct StillRun {
   std::vector<PipelineOutput> outputs;
