@@ -202,8 +202,7 @@ void ErrorStateFilter::beginEpoch() {
   acc_turn_rad_ = 0.0;
 }
 
-bool ErrorStateFilter::step(NavState& nav, const EpochEarth& earth, const ImuSample& s, bool zupt) {
-  corrected_ = false;
+void ErrorStateFilter::stepWithin(const NavState& nav, const ImuSample& s) {
   const double dt = s.dt_s;
   acc_dt_s_ += dt;
   acc_C_dt_ += nav.C_n_b * dt;
@@ -212,6 +211,12 @@ bool ErrorStateFilter::step(NavState& nav, const EpochEarth& earth, const ImuSam
   for (int i = 0; i < 3; ++i) acc_scale_.middleCols<3>(3 * i) += nav.C_n_b.col(i) * s.dtheta_rad.transpose();
   acc_dtheta_b_ += s.dtheta_rad;
   acc_turn_rad_ += s.dtheta_rad.norm();
+}
+
+bool ErrorStateFilter::step(NavState& nav, const EpochEarth& earth, const ImuSample& s, bool zupt) {
+  corrected_ = false;
+  const double dt = s.dt_s;
+  stepWithin(nav, s);
   ++acc_samples_;
   // A changed verdict closes the epoch, which keeps the verdict of its earlier samples.
   const bool verdict_changed = acc_samples_ > 1 && zupt != last_zupt_;

@@ -147,6 +147,9 @@ class ErrorStateFilter {
   // when every sample of the epoch had `zupt`, NHC otherwise), correcting `nav` in place. Returns true
   // when an epoch completed (lastRecord() is then new); corrected() says whether nav changed.
   bool step(NavState& nav, const EpochEarth& earth, const ImuSample& compensated, bool zupt);
+  // A step that is no output (a bridged dropped sample, GapCheck::bridge): accumulated into the
+  // epoch, which only the next step() can close.
+  void stepWithin(const NavState& nav, const ImuSample& compensated);
   // Completes a partial epoch by propagation only (end of input), so the records cover every output.
   bool close();
   bool corrected() const { return corrected_; }

@@ -36,16 +36,23 @@ void addAttitudeNoise(ErrorCovariance& P, const Eigen::Vector3d& q, const Eigen:
 }  // namespace
 
 GapCheck GapGuard::check(const ImuSample& s) {
-  GapCheck c{s, 0.0};
+  GapCheck c{s, 0.0, {}};
   if (!(typical_dt_s_ > 0.0)) {
     typical_dt_s_ = s.dt_s;
+    last_ = s;
     return c;
   }
   const double t = typical_dt_s_;
   const bool gap = (s.has(sample_flags::kGap) ? s.dt_s > 1.5 * t : s.dt_s > options_.jump_factor * t) &&
                    s.dt_s - t > options_.min_gap_s;
   if (!gap) {
-    typical_dt_s_ += 0.05 * (s.dt_s - typical_dt_s_);  // follows a slow clock drift, ignores jitter
+    const bool rates = s.has(sample_flags::kHasRates) && last_ && last_->has(sample_flags::kHasRates);
+    if (rates && s.dt_s > 1.5 * t) {
+      bridge(c, *last_);
+    } else {
+      typical_dt_s_ += 0.05 * (s.dt_s - typical_dt_s_);  // follows a slow clock drift, ignores jitter
+    }
+    last_ = c.sample;
     return c;
   }
   c.missing_s = s.dt_s - t;
@@ -64,7 +71,31 @@ GapCheck GapGuard::check(const ImuSample& s) {
     }
   }
   c.sample.flags |= sample_flags::kGap;
+  last_ = c.sample;
   return c;
+}
+
+void GapGuard::bridge(GapCheck& c, const ImuSample& before) const {
+  ImuSample& s = c.sample;
+  const int m = std::max(2, static_cast<int>(std::lround(s.dt_s / typical_dt_s_)));
+  const double h = s.dt_s / m;
+  c.bridge.reserve(static_cast<std::size_t>(m - 1));
+  for (int j = 1; j < m; ++j) {
+    const double a = static_cast<double>(j) / m;
+    ImuSample b;
+    b.time_s = s.time_s - s.dt_s + j * h;
+    b.dt_s = h;
+    b.gyro_rad_s = (1.0 - a) * before.gyro_rad_s + a * s.gyro_rad_s;
+    b.accel_m_s2 = (1.0 - a) * before.accel_m_s2 + a * s.accel_m_s2;
+    b.dtheta_rad = b.gyro_rad_s * h;
+    b.dvel_m_s = b.accel_m_s2 * h;
+    b.temperature_c = (1.0 - a) * before.temperature_c + a * s.temperature_c;
+    b.flags = sample_flags::kHasRates;
+    c.bridge.push_back(b);
+  }
+  s.dt_s = h;
+  s.dtheta_rad = s.gyro_rad_s * h;
+  s.dvel_m_s = s.accel_m_s2 * h;
 }
 
 bool stillWindow(std::span<const ImuSample> calibrated, const ImuNoise& noise, const Eigen::Vector3d& gyro_bias_var,

@@ -13,6 +13,7 @@
 
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "core/aiding/error_state_filter.hpp"
 #include "core/aiding/imu_noise.hpp"
@@ -41,9 +42,9 @@ struct GapOptions {
   // An interval without the gap flag longer than this many typical intervals is a gap too (a jump in a
   // file's time stamps); a flagged sample is a gap once its interval exceeds 1.5 typical intervals.
   double jump_factor = 3.0;
-  // A few dropped samples are no link gap: shorter than this, the sample is integrated over its whole
-  // interval as before (rate x dt), which costs less than restarting the detectors and the look-ahead
-  // (a foot-mounted log drops 1-6 samples at 400 Hz about once a step).
+  // A few dropped samples are no link gap: shorter than this, they are bridged (GapCheck::bridge),
+  // which costs less than restarting the detectors and the look-ahead (a foot-mounted log drops 1-6
+  // samples at 400 Hz about once a step).
   double min_gap_s = 0.05;
   double still_window_s = 0.5;     // samples held after a long gap to decide still or moving
   double still_false_alarm = 1e-3; // probability that a still body's window is called moving
@@ -51,9 +52,16 @@ struct GapOptions {
 
 // A gap found in front of a sample.
 struct GapCheck {
-  ImuSample sample;         // the sample, over its typical interval when a gap precedes it
+  ImuSample sample;         // the sample, over its typical interval when a gap or a bridge precedes it
   double missing_s = 0.0;   // time not covered by any sample (0: no gap)
   bool gap() const { return missing_s > 0.0; }
+  // Dropped samples shorter than a gap (an interval of m >= 2 typical ones, rates known on both
+  // sides): m - 1 samples interpolated linearly between the neighbours, each over interval / m, in
+  // order; the sample itself then covers the last share. Holding one rate over the whole interval
+  // instead costs 2 mm per dropped sample of a foot's swing (10 rad/s, 400 Hz): x-io's short walk
+  // drops 243 samples and closed 18 mm worse (docs/validation.md). A linear interpolation is the
+  // best guess whether a row is an instantaneous sample or an interval's mean.
+  std::vector<ImuSample> bridge;
 };
 
 class GapGuard {
@@ -63,7 +71,9 @@ class GapGuard {
 
   // Classifies a sample (dt_s > 0) and, after a gap, trims it to the typical interval: with rates,
   // increments = rate x interval; increments only, scaled to the interval when they cover the whole
-  // gap, kept when they cover one period (whichever makes the specific force nearer 1 g).
+  // gap, kept when they cover one period (whichever makes the specific force nearer 1 g). After
+  // dropped samples, bridges them (GapCheck::bridge); increments only are kept whole (an integrating
+  // logger's increments cover the interval).
   GapCheck check(const ImuSample& s);
   double typicalInterval_s() const { return typical_dt_s_; }
 
@@ -73,8 +83,12 @@ class GapGuard {
   }
 
  private:
+  // Fills c.bridge across the samples dropped since `before` and trims c.sample to its share.
+  void bridge(GapCheck& c, const ImuSample& before) const;
+
   GapOptions options_;
   double typical_dt_s_ = 0.0;  // running typical interval of the samples without a gap
+  std::optional<ImuSample> last_;  // the previous sample as returned, for bridging
 };
 
 // GLRT-type still test (Skog et al. 2010) with known noise: over the window

@@ -263,7 +263,7 @@ ImuSample Pipeline::calibrated(const ImuSample& raw, bool with_filter) const {
 }
 
 Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
-  Pending p{raw, {}, false};
+  Pending p{raw, {}, false, 0.0, {}};
   if (!rest_done_) {
     // The rest's statistics from the fixed calibration only: the filter's estimates move while it
     // converges (a tilt error is taken for an accelerometer bias first), and that movement would count
@@ -302,12 +302,18 @@ Pipeline::Pending Pipeline::detect(const ImuSample& raw) {
 void Pipeline::process(const Pending& p, bool zupt) {
   // 1. Calibration: the applied bias window, then the filter's running sensor estimates.
   const ImuSample s = calibrated(p.raw, true);
-  // 2. Mechanization.
+  // 2. Mechanization, first across any dropped samples (bridged: no outputs of their own).
+  const bool aiding = options_.aiding != AidingMode::None;
+  for (const ImuSample& b : p.bridge) {
+    const ImuSample cb = calibrated(b, true);
+    const NavState& within = strapdown_.step(cb);
+    if (aiding) filter_.stepWithin(within, cb);
+  }
   NavState nav = strapdown_.step(s);
   const EpochEarth& earth = strapdown_.lastEarth();
   // 3. Aiding (closed loop), once per covariance epoch.
   out_.aided = false;
-  if (options_.aiding != AidingMode::None && filter_.step(nav, earth, s, zupt)) {
+  if (aiding && filter_.step(nav, earth, s, zupt)) {
     if (filter_.corrected()) {
       strapdown_.correct(nav);
       out_.aided = true;
@@ -355,9 +361,10 @@ const std::vector<PipelineOutput>& Pipeline::push(const ImuSample& raw) {
   return ready_;
 }
 
-void Pipeline::pushOne(const ImuSample& raw, double gap_before_s, bool still) {
-  Pending p = detect(raw);
+void Pipeline::pushOne(const GapCheck& c, double gap_before_s, bool still) {
+  Pending p = detect(c.sample);
   p.gap_before_s = gap_before_s;
+  p.bridge = c.bridge;
   if (still) p.stationary = true;  // a still window after a gap: ZUPT at once
   lookahead_.push_back(p);
   if (!p.stationary) moving_times_s_.push_back(p.raw.time_s);

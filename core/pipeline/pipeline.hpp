@@ -185,6 +185,7 @@ class Pipeline {
     DetectorOutput detection;
     bool stationary = false;
     double gap_before_s = 0.0;
+    std::vector<ImuSample> bridge;  // dropped samples bridged before `raw` (GapCheck::bridge): no outputs
   };
   // The applied calibration, and with `with_filter` the filter's running sensor estimates.
   ImuSample calibrated(const ImuSample& raw, bool with_filter) const;
@@ -197,7 +198,7 @@ class Pipeline {
   void fillSigmas();
   // Gaps (pipeline_gaps.cpp): admit() routes every sample; pushOne() is detection and the look-ahead.
   void admit(const ImuSample& raw);
-  void pushOne(const ImuSample& raw, double gap_before_s, bool still);
+  void pushOne(const GapCheck& c, double gap_before_s, bool still);
   void crossGap(const GapCheck& gap);
   void releaseHeld();
   // The IMU's navigation state as the vehicle's (attitude C_n_v = C_n_b C_b_v); a copy when aligned.
@@ -228,7 +229,7 @@ class Pipeline {
   std::vector<PipelineOutput> ready_;
   PipelineOutput out_;
   GapGuard gap_guard_;
-  std::vector<ImuSample> held_;  // after a long gap, until still or moving is known
+  std::vector<GapCheck> held_;  // after a long gap, until still or moving is known
   double held_gap_s_ = 0.0;
   std::size_t gap_count_ = 0;
 };

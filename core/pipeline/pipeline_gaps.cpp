@@ -27,19 +27,19 @@ void Pipeline::admit(const ImuSample& raw) {
     crossGap(c);
     if (gap_guard_.velocityUnknown(c.missing_s)) {
       held_gap_s_ = c.missing_s;
-      held_.push_back(c.sample);
+      held_.push_back(c);
       return;
     }
-    pushOne(c.sample, c.missing_s, false);
+    pushOne(c, c.missing_s, false);
     return;
   }
   if (!held_.empty()) {
-    held_.push_back(c.sample);
-    const double span_s = c.sample.time_s - (held_.front().time_s - held_.front().dt_s);
+    held_.push_back(c);
+    const double span_s = c.sample.time_s - (held_.front().sample.time_s - held_.front().sample.dt_s);
     if (span_s >= options_.gaps.still_window_s) releaseHeld();
     return;
   }
-  pushOne(c.sample, 0.0, false);
+  pushOne(c, 0.0, false);
 }
 
 void Pipeline::crossGap(const GapCheck& gap) {
@@ -82,11 +82,11 @@ void Pipeline::crossGap(const GapCheck& gap) {
 
 void Pipeline::releaseHeld() {
   if (held_.empty()) return;
-  std::vector<ImuSample> held;
+  std::vector<GapCheck> held;
   held.swap(held_);
   std::vector<ImuSample> cal;
   cal.reserve(held.size());
-  for (const ImuSample& s : held) cal.push_back(calibrated(s, true));
+  for (const GapCheck& c : held) cal.push_back(calibrated(c.sample, true));
   const bool aided = options_.aiding != AidingMode::None;
   NavState nav = strapdown_.state();
   const EpochEarth earth = earthAt(nav, strapdown_.lastEarth());
