@@ -55,14 +55,16 @@ exit codes: 0 done, 1 unreadable input, no bias capture window or unwritable out
 
 // The profile's detector and the operator's explicit settings on top; the thresholds come later, from
 // the declared rest (RestSource).
+MotionProfile profileArg(const Args& args) {
+  const auto p = args.value("profile");
+  if (!p) return MotionProfile::Cart;
+  const auto m = motionProfileFromString(*p);
+  if (!m) throw UsageError("--profile: expected cart or foot, got '" + *p + "'");
+  return *m;
+}
+
 DetectorOptions detectBase(const Args& args) {
-  MotionProfile profile = MotionProfile::Cart;
-  if (const auto p = args.value("profile")) {
-    const auto m = motionProfileFromString(*p);
-    if (!m) throw UsageError("--profile: expected cart or foot, got '" + *p + "'");
-    profile = *m;
-  }
-  DetectorOptions o = detectorDefaults(profile);
+  DetectorOptions o = detectorDefaults(profileArg(args));
   if (const auto d = args.value("detector")) {
     const auto k = detectorKindFromString(*d);
     if (!k) throw UsageError("--detector: expected variance, glrt or seed, got '" + *d + "'");
@@ -118,6 +120,7 @@ class RestSource {
     ro_.max_s = args.number("rest-capture-s", 5.0);
     if (!(ro_.max_s > 0.0)) throw UsageError("--rest-capture-s must be positive");
     ro_.false_alarm = 1e-6;
+    ro_.sway = restSway(profileArg(args));
   }
   // The thresholds as soon as they are known on the first pass (the seed's at once; the start rest's
   // when it ends), with the samples held until then, to be detected first.

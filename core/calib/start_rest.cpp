@@ -49,9 +49,9 @@ void StartRestCheck::closeBlock(double block_end_s) {
       const bool gyro = i < 3;
       // The allowance (see StartRestOptions); it also keeps a quantised, perfectly quiet axis from
       // making every last-digit change "motion".
-      const double q = gyro ? options_.gyro_allowance_rad_s : options_.accel_allowance_m_s2;
+      const double q = gyro ? options_.sway.gyro_allowance_rad_s : options_.sway.accel_allowance_m_s2;
       const double v_ref = ref_var(i) + q * q;
-      const double mean_floor = gyro ? options_.gyro_mean_floor_rad_s : options_.accel_mean_floor_m_s2;
+      const double mean_floor = gyro ? options_.sway.gyro_mean_floor_rad_s : options_.sway.accel_mean_floor_m_s2;
       const double dmean = std::abs(mean(i) - ref_mean(i));
       const bool var_up = var(i) + q * q > ratio_max * v_ref;
       // A block much quieter than the ones before it: the start itself was moving.

@@ -21,6 +21,28 @@
 
 namespace sd {
 
+// What a rest may do and still be a rest for levelling and noise figures: a block mean must move by
+// more than the floor, and the scatter is compared with the allowance added to the reference's.
+struct StartRestSway {
+  // A unit on a table or a parked cart (the default). x-io's walks' first 2 s, a person standing
+  // still: rates up to 1 deg/s RMS with block means moving by 0.5-1 deg/s, specific force up to 0.1
+  // m/s^2 RMS; a table is bumped. None of it moves the levelling by more than ~0.3 deg. 2 deg/s is
+  // 0.5 deg of rotation over a block; 0.1 m/s^2 is 0.6 deg of tilt. A pick-up or a push (rates of
+  // 10-100 deg/s, 0.5-5 m/s^2) is far beyond both.
+  double accel_mean_floor_m_s2 = 0.1;
+  double gyro_mean_floor_rad_s = 2.0 * 3.14159265358979323846 / 180.0;
+  double accel_allowance_m_s2 = 0.1;
+  double gyro_allowance_rad_s = 1.0 * 3.14159265358979323846 / 180.0;
+  // A foot-mounted unit: a standing person shifts weight, and the shoe rolls 1-2 deg (x-io's short
+  // walk from 13 s: 0.107 m/s^2 within 0.75 s). A foot pitches tens of degrees every stride, which
+  // resolves a levelling error of this size within the first strides (PipelineOptions::
+  // levelled_tilt_prior), and the standing ZARU refines the gyro bias. A step is still far beyond.
+  static StartRestSway standingFoot() {
+    constexpr double deg = 3.14159265358979323846 / 180.0;
+    return {0.3, 4.0 * deg, 0.2, 2.0 * deg};
+  }
+};
+
 struct StartRestOptions {
   double max_s = 5.0;               // the declared rest
   double block_s = 0.25;            // test unit (at least 8 samples)
@@ -29,17 +51,7 @@ struct StartRestOptions {
   // The variance tests never fire below this ratio (2x in RMS): real motion at the start (a pick-up, a
   // push) raises the scatter far more, a person standing still reaches 1.7x in RMS (x-io walks).
   double min_variance_ratio = 4.0;
-  // What a rest may do and still be a rest for levelling and noise figures: a person standing still
-  // sways and settles (x-io's walks, first 2 s: rates up to 1 deg/s RMS with block means moving by
-  // 0.5-1 deg/s, specific force up to 0.1 m/s^2 RMS), a table is bumped. None of it moves the levelling
-  // by more than ~0.3 deg. A block mean must move by more than the floor (2 deg/s is 0.5 deg of
-  // rotation over a block; 0.1 m/s^2 is 0.6 deg of tilt) and the scatter is compared with the
-  // allowance added to the reference's (1 deg/s, 0.1 m/s^2 RMS). A pick-up or a push (rates of
-  // 10-100 deg/s, 0.5-5 m/s^2) is far beyond both.
-  double accel_mean_floor_m_s2 = 0.1;
-  double gyro_mean_floor_rad_s = 2.0 * 3.14159265358979323846 / 180.0;
-  double accel_allowance_m_s2 = 0.1;
-  double gyro_allowance_rad_s = 1.0 * 3.14159265358979323846 / 180.0;
+  StartRestSway sway;
 };
 
 class StartRestCheck {

@@ -36,6 +36,10 @@ DetectorOptions detectorDefaults(MotionProfile profile) {
   return d;
 }
 
+StartRestSway restSway(MotionProfile profile) {
+  return profile == MotionProfile::Foot ? StartRestSway::standingFoot() : StartRestSway{};
+}
+
 void applyMotionProfile(MotionProfile profile, PipelineOptions& o) {
   o.profile_name = std::string(toString(profile));
   if (profile == MotionProfile::Cart) return;  // PipelineOptions' defaults are the cart's
@@ -46,6 +50,7 @@ void applyMotionProfile(MotionProfile profile, PipelineOptions& o) {
   o.detector = detectorDefaults(profile);
   o.detector_from_rest = true;
   o.levelled_tilt_prior = true;
+  o.rest_sway = restSway(profile);
   o.aiding_options.zaru_after_s = kStanding_s;
   o.aiding_options.zupt_sigma_m_s = kStanceSpeed_m_s / std::sqrt(3.0);
   o.aiding_options.zupt_onset_sigma_m_s = 0.0;

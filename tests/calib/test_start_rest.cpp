@@ -34,9 +34,10 @@ std::vector<ImuSample> record(double seconds, double turn_at_s, double rate, dou
   return v;
 }
 
-StartRestCheck run(const std::vector<ImuSample>& v, double max_s = 5.0) {
+StartRestCheck run(const std::vector<ImuSample>& v, double max_s = 5.0, const StartRestSway& sway = {}) {
   StartRestOptions o;
   o.max_s = max_s;
+  o.sway = sway;
   o.false_alarm = 1e-6;
   StartRestCheck c(o, 0.0);
   for (const auto& s : v)
@@ -72,6 +73,35 @@ TEST(StartRest, ASlowTiltIsMotionThoughItsVarianceIsSmall) {
   EXPECT_NE(c.reason().find("accel x mean"), std::string::npos) << c.reason();
   EXPECT_GT(c.stillSeconds(), 2.4);
   EXPECT_LT(c.stillSeconds(), 3.01);
+}
+
+TEST(StartRest, AStandingFootSwaysAndIsStillARest) {
+  // A person shifts weight: from 1 s to 1.5 s the shoe rolls by 1 deg (accel y moves by 0.17 m/s^2,
+  // gyro x reads 2 deg/s). A table's rest ends there; a standing foot's does not. A step at 3 s
+  // (1 rad/s of pitch, 3 m/s^2 forward) ends either.
+  auto v = record(10.0, 1e9, 0.0);
+  const double roll_rad = 1.0 * M_PI / 180.0;
+  for (auto& s : v) {
+    const double a = std::clamp((s.time_s - 1.0) / 0.5, 0.0, 1.0);
+    s.accel_m_s2.y() += 9.81 * std::sin(a * roll_rad);
+    if (a > 0.0 && a < 1.0) s.gyro_rad_s.x() += roll_rad / 0.5;
+    rateToIncrement(s);
+  }
+  const auto table = run(v);
+  EXPECT_TRUE(table.motion());
+  EXPECT_LT(table.stillSeconds(), 1.01) << table.reason();
+  const auto foot = run(v, 5.0, StartRestSway::standingFoot());
+  EXPECT_FALSE(foot.motion()) << foot.reason();
+  EXPECT_GT(foot.stillSeconds(), 4.74);
+  for (auto& s : v)
+    if (s.time_s > 3.0) {
+      s.gyro_rad_s.y() += 1.0;
+      s.accel_m_s2.x() += 3.0;
+      rateToIncrement(s);
+    }
+  const auto step = run(v, 5.0, StartRestSway::standingFoot());
+  EXPECT_TRUE(step.motion());
+  EXPECT_NEAR(step.stillSeconds(), 2.75, 0.011) << step.reason();
 }
 
 TEST(StartRest, AMovingStartHasNoStillPart) {

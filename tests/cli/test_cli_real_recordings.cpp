@@ -1,9 +1,9 @@
 // Real recordings from real IMUs (../shared/data/real, see its README: x-io NGIMU walks with the
 // publisher's results, an Xsens MTi static record), read as published. Skipped when the files are
 // absent; they must pass when present. Walks: x-io's own offline method closes to 82 mm (short) and
-// 421 mm (long, its README). The long walk must close within the publisher's figure (0.37 m reached);
-// the short walk, where it is not reached (0.15 m), within 1 % of its path: the spread of its closure
-// over the detector and filter settings tried is 0.15-0.24 m (docs/validation.md, "Real recordings").
+// 421 mm (long, its README). The long walk must close within the publisher's figure (0.26 m reached);
+// the short walk, where it is not reached (0.097 m), within 1 % of its path: its closure moves by
+// 1-3 cm with the detector's false-alarm rate alone (docs/validation.md, "Real recordings").
 // Smoothed and causal alike: both walks end in a rest, where the smoother cannot move the end.
 // Static record: >= 99 % still in one segment, <= 1 cm of drift.
 
@@ -86,6 +86,25 @@ TEST(RealRecordings, LongWalkClosesWithinThePublishersFigure) {
   expectStancesPerStride(smoothed);
   const Walk causal = walk(f, false);
   EXPECT_LE(causal.closure_m, kPublisher_m);
+}
+
+TEST(RealRecordings, AWalkThatStartsAfterTwoSecondsStandingIsTaken) {
+  // The short walk from 13 s: 2.5 s standing, swaying by ~1 deg (0.107 m/s^2 within 0.75 s), then the
+  // first step. A foot's start rest may sway (StartRestSway::standingFoot); a shorter, swaying
+  // levelling costs a few cm.
+  const std::string f = realData("short_walk.csv");
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << "real recording absent: " << f;
+  std::ifstream in(f);
+  std::ofstream out(test::scratchPath("short_walk_from_13s.csv"));
+  std::string line;
+  std::getline(in, line);
+  out << line << '\n';
+  while (std::getline(in, line))
+    if (std::stod(line) >= 13.0) out << line << '\n';
+  out.close();
+  const Walk w = walk(test::scratchPath("short_walk_from_13s.csv"), true);
+  EXPECT_LE(w.closure_m, 0.01 * w.path_m);
+  expectStancesPerStride(w);
 }
 
 namespace {
