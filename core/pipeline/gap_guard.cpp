@@ -47,11 +47,10 @@ GapCheck GapGuard::check(const ImuSample& s) {
                    s.dt_s - t > options_.min_gap_s;
   if (!gap) {
     const bool rates = s.has(sample_flags::kHasRates) && last_ && last_->has(sample_flags::kHasRates);
-    if (rates && s.dt_s > 1.5 * t) {
-      bridge(c, *last_);
-    } else {
-      typical_dt_s_ += 0.05 * (s.dt_s - typical_dt_s_);  // follows a slow clock drift, ignores jitter
-    }
+    if (rates && s.dt_s > 1.5 * t) bridge(c, *last_);
+    // Follows a slow clock drift and a changed rate (holes pull it by a few % for a few dozen samples,
+    // which the bridge's rounding to whole intervals does not feel).
+    typical_dt_s_ += 0.05 * (s.dt_s - typical_dt_s_);
     last_ = c.sample;
     return c;
   }

@@ -89,10 +89,9 @@ TEST(DroppedSamples, AreBridgedBetweenTheirNeighbours) {
     EXPECT_NEAR((b.gyro_rad_s - ((1 - a) * w0 + a * w1)).norm(), 0.0, 1e-12);
     EXPECT_NEAR((b.dvel_m_s - ((1 - a) * f0 + a * f1) * kH).norm(), 0.0, 1e-12);
   }
-  // The row itself covers its own share; the typical interval is not pulled by the hole.
+  // The row itself covers its own share.
   EXPECT_NEAR(c.sample.dt_s, kH, 1e-15);
   EXPECT_NEAR((c.sample.dtheta_rad - w1 * kH).norm(), 0.0, 1e-15);
-  EXPECT_NEAR(g.typicalInterval_s(), kH, 1e-15);
   t += 3 * kH;
   // Jitter is no hole; increments only (an integrating logger) cover their interval and are kept.
   EXPECT_TRUE(g.check(rateSample(t += 1.3 * kH, 1.3 * kH, w1, f1)).bridge.empty());
@@ -103,6 +102,13 @@ TEST(DroppedSamples, AreBridgedBetweenTheirNeighbours) {
   const GapCheck i = g.check(inc);
   EXPECT_TRUE(i.bridge.empty());
   EXPECT_DOUBLE_EQ(i.sample.dt_s, 3 * kH);
+  // A logger that halves its rate for good: bridged at first, then the typical interval follows.
+  t = inc.time_s;
+  std::size_t bridged = 0;
+  for (int k = 0; k < 200; ++k) bridged += g.check(rateSample(t += 2 * kH, 2 * kH, w1, f1)).bridge.size();
+  EXPECT_NEAR(g.typicalInterval_s(), 2 * kH, 0.01 * kH);
+  EXPECT_LT(bridged, 30u);
+  EXPECT_GT(bridged, 0u);
 }
 
 TEST(DroppedSamples, ASwingThroughHolesKeepsItsAttitude) {
