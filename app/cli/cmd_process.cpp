@@ -326,6 +326,12 @@ int runProcess(const std::vector<std::string>& argv, Io io) {
                   pipeline->gaps(), gap_total_s);
     io.out << buf;
   }
+  if (pipeline->bridgedSamples() > 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "dropped      %zu samples in %zu holes, bridged by interpolation (shorter than a gap)\n",
+                  pipeline->bridgedSamples(), pipeline->bridgedHoles());
+    io.out << buf;
+  }
   tally.print(io.out, start, last.nav, aided, smoothed);
   if (aided) {
     char buf[256];

@@ -366,6 +366,10 @@ void Pipeline::pushOne(const GapCheck& c, double gap_before_s, bool still) {
   Pending p = detect(c.sample);
   p.gap_before_s = gap_before_s;
   p.bridge = c.bridge;
+  if (!c.bridge.empty()) {
+    ++bridged_holes_;
+    bridged_samples_ += c.bridge.size();
+  }
   if (still) p.stationary = true;  // a still window after a gap: ZUPT at once
   lookahead_.push_back(p);
   if (!p.stationary) moving_times_s_.push_back(p.raw.time_s);

@@ -179,6 +179,9 @@ class Pipeline {
   bool smooth(std::vector<PipelineOutput>& outputs) const;
   // Gaps met so far (each left its mark on one output's gap_before_s).
   std::size_t gaps() const { return gap_count_; }
+  // Dropped samples bridged so far (GapCheck::bridge), and the holes they were in.
+  std::size_t bridgedSamples() const { return bridged_samples_; }
+  std::size_t bridgedHoles() const { return bridged_holes_; }
 
  private:
   struct Pending {
@@ -233,6 +236,7 @@ class Pipeline {
   std::vector<GapCheck> held_;  // after a long gap, until still or moving is known
   double held_gap_s_ = 0.0;
   std::size_t gap_count_ = 0;
+  std::size_t bridged_samples_ = 0, bridged_holes_ = 0;
 };
 
 }  // namespace sd

@@ -52,6 +52,7 @@ Swing swing(bool drop) {
 struct SwingRun {
   double yaw_rad = 0.0;
   std::size_t outputs = 0;
+  std::size_t bridged_samples = 0, holes = 0;
   bool smoothed = false;
 };
 
@@ -67,6 +68,8 @@ SwingRun run(const std::vector<ImuSample>& rows, AidingMode aiding) {
   SwingRun result;
   result.yaw_rad = eulerFromDcm(out.back().nav.C_n_b).yaw_rad;
   result.outputs = out.size();
+  result.bridged_samples = p.bridgedSamples();
+  result.holes = p.bridgedHoles();
   if (aiding != AidingMode::None) result.smoothed = p.smooth(out);
   return result;
 }
@@ -122,6 +125,8 @@ TEST(DroppedSamples, ASwingThroughHolesKeepsItsAttitude) {
   // A line through the neighbours' interval means errs by ~ w'' (3h)^2 h / 8 per hole (w'' up to
   // A (2 pi f)^2 = 790 rad/s^3): 1e-5 rad each, 2e-4 rad for 19.
   EXPECT_NEAR(bridged.yaw_rad, yaw_full, 2e-4);
+  EXPECT_EQ(bridged.holes, 19u);
+  EXPECT_EQ(bridged.bridged_samples, 38u);
   // Under aiding too, one output per row (and the initial one), and the smoother takes them.
   const SwingRun aided = run(holed.rows, AidingMode::Zupt);
   EXPECT_EQ(aided.outputs, holed.rows.size() + 1);
