@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/calib/alignment.hpp"
 #include "core/nav/earth.hpp"
@@ -339,7 +340,7 @@ void Pipeline::drain(bool all) {
   if (!rest_done_ && !all) return;
   while (!lookahead_.empty() &&
          (all || lookahead_.back().raw.time_s - lookahead_.front().raw.time_s >= lookahead_s_)) {
-    const Pending p = lookahead_.front();
+    const Pending p = std::move(lookahead_.front());  // only its bridge moves: the time stays for the search
     if (!p.stationary) moving_times_s_.pop_front();
     // ZUPT only when this sample and the look-ahead after it are still: up to the first sample
     // lookahead_s_ later (everything held, when none is that late). Not the whole queue: a start rest
@@ -371,8 +372,8 @@ void Pipeline::pushOne(const GapCheck& c, double gap_before_s, bool still) {
     bridged_samples_ += c.bridge.size();
   }
   if (still) p.stationary = true;  // a still window after a gap: ZUPT at once
-  lookahead_.push_back(p);
   if (!p.stationary) moving_times_s_.push_back(p.raw.time_s);
+  lookahead_.push_back(std::move(p));
   if (rest_ended_) {
     rest_ended_ = false;
     finishRest();
