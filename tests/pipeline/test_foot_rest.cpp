@@ -1,10 +1,12 @@
 // The foot profile's long rests: a foot still for longer than any stance is planted, at zero rate, so
 // ZARU acts there (foot::kStanding_s) and the gyro bias is followed while the foot stands. ZUPT alone
 // cannot see the vertical gyro bias, and a MEMS bias moves after the start rest has measured it (x-io's
+// Its start rest may sway as a standing person does (StartRestSway::standingFoot).
 // NGIMU: 0.1 deg/s in its first 13 s still).
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -110,4 +112,38 @@ TEST(FootRest, AFootShufflingInPlaceIsNotTakenForBias) {
               units::radToDeg(r.yaw_change_over_shuffle_rad), r.bias_z_error_rad_s);
   EXPECT_NEAR(units::radToDeg(r.yaw_change_over_shuffle_rad), 4.0, 0.15);
   EXPECT_LT(std::abs(r.bias_z_error_rad_s), 0.25 * kStep_rad_s) << r.bias_z_error_rad_s;
+}
+
+TEST(FootRest, AStartThatSwaysIsLevelledNotRefused) {
+  // 2.5 s standing whose shoe rolls by 1 deg between 1.0 and 1.5 s (a weight shift), then a step. A
+  // cart's rest ends at the shift (0.75 s still: refused, the run needs the rest's noise figures);
+  // the foot profile's rest sways as a standing person does and runs to the step.
+  std::vector<ImuSample> v = standing();
+  v.resize(300);  // 3 s at 100 Hz
+  const double roll_rad = units::degToRad(1.0);
+  for (auto& s : v) {
+    const double a = std::clamp((s.time_s - 1.0) / 0.5, 0.0, 1.0);
+    s.accel_m_s2.y() += 9.80 * std::sin(a * roll_rad);
+    if (a > 0.0 && a < 1.0) s.gyro_rad_s.x() += roll_rad / 0.5;
+    if (s.time_s > 2.5) {
+      s.gyro_rad_s.y() += 3.0;
+      s.accel_m_s2.x() += 5.0;
+    }
+    rateToIncrement(s);
+  }
+  const auto rest = [&](MotionProfile profile) {
+    PipelineOptions o;
+    o.initial.lat_rad = kLat_rad;
+    o.aiding = AidingMode::Zupt;
+    applyMotionProfile(profile, o);
+    Pipeline p(o);
+    for (const auto& s : v) p.push(s);
+    p.finish();
+    return p.restReport();
+  };
+  const RestReport cart = rest(MotionProfile::Cart), foot = rest(MotionProfile::Foot);
+  EXPECT_TRUE(cart.refused) << cart.still_s << " s still: " << cart.reason;
+  EXPECT_FALSE(foot.refused) << foot.still_s << " s still: " << foot.reason;
+  EXPECT_GT(foot.still_s, 2.0) << foot.reason;
+  EXPECT_TRUE(foot.motion);
 }
