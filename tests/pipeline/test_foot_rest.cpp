@@ -1,8 +1,8 @@
 // The foot profile's long rests: a foot still for longer than any stance is planted, at zero rate, so
 // ZARU acts there (foot::kStanding_s) and the gyro bias is followed while the foot stands. ZUPT alone
 // cannot see the vertical gyro bias, and a MEMS bias moves after the start rest has measured it (x-io's
-// Its start rest may sway as a standing person does (StartRestSway::standingFoot).
-// NGIMU: 0.1 deg/s in its first 13 s still).
+// NGIMU: 0.1 deg/s in its first 13 s still). Its start rest may sway as a standing person does
+// (StartRestSway::standingFoot).
 
 #include <gtest/gtest.h>
 
