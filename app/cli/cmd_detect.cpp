@@ -120,7 +120,7 @@ class RestSource {
     ro_.max_s = args.number("rest-capture-s", 5.0);
     if (!(ro_.max_s > 0.0)) throw UsageError("--rest-capture-s must be positive");
     ro_.false_alarm = 1e-6;
-    ro_.sway = restSway(profileArg(args));
+    ro_.fallback_sway = restSwayFallback(profileArg(args));
   }
   // The thresholds as soon as they are known on the first pass (the seed's at once; the start rest's
   // when it ends), with the samples held until then, to be detected first.

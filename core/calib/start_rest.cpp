@@ -32,50 +32,65 @@ void StartRestCheck::finish(bool motion, std::size_t blocks_kept) {
   still_s_ = blocks_kept > 0 ? block_end_s_[blocks_kept - 1] - start_s_ : 0.0;
 }
 
-void StartRestCheck::closeBlock(double block_end_s) {
+int StartRestCheck::moved(const StartRestSway& sway, bool& var_down, std::string& reason) const {
   const double n = static_cast<double>(block_n_);
   const Vec6 mean = b_sum_ / n;
   const Vec6 var = ((b_sq_ - b_sum_.cwiseAbs2() / n) / (n - 1.0)).cwiseMax(0.0);
-  if (ref_n_ > 0) {
-    const double nr = static_cast<double>(ref_n_);
-    const double dof_ref = nr - static_cast<double>(block_samples_.size());
-    const Vec6 ref_var = ref_ss_ / std::max(dof_ref, 1.0);
-    const Vec6 ref_mean = ref_sum_ / nr;
-    const double ratio_max =
-        std::max(options_.min_variance_ratio, chiSquareQuantile(1.0 - options_.false_alarm, n - 1.0) / (n - 1.0));
-    const double z = std::sqrt(chiSquareQuantile(1.0 - options_.false_alarm, 1.0));
-    static const char* kAxis[6] = {"gyro x", "gyro y", "gyro z", "accel x", "accel y", "accel z"};
-    for (int i = 0; i < 6; ++i) {
-      const bool gyro = i < 3;
-      // The allowance (see StartRestOptions); it also keeps a quantised, perfectly quiet axis from
-      // making every last-digit change "motion".
-      const double q = gyro ? options_.sway.gyro_allowance_rad_s : options_.sway.accel_allowance_m_s2;
-      const double v_ref = ref_var(i) + q * q;
-      const double mean_floor = gyro ? options_.sway.gyro_mean_floor_rad_s : options_.sway.accel_mean_floor_m_s2;
-      const double dmean = std::abs(mean(i) - ref_mean(i));
-      const bool var_up = var(i) + q * q > ratio_max * v_ref;
-      // A block much quieter than the ones before it: the start itself was moving.
-      const bool var_down = var(i) + q * q < v_ref / ratio_max;
-      const bool mean_moved = dmean > mean_floor && dmean > z * std::sqrt(v_ref / n + v_ref / nr);
-      if (!(var_up || var_down || mean_moved)) continue;
-      const double scale = gyro ? units::kDegPerRad : 1.0;
-      char buf[256];
-      if (var_down) {
-        std::snprintf(buf, sizeof buf, "the first %.2f s moved: %s is %.1fx quieter at %.2f s", block_t0_s_ - start_s_,
-                      kAxis[i], v_ref / (var(i) + q * q), block_t0_s_ - start_s_);
-        reason_ = buf;
-        finish(true, 0);
-        return;
-      }
-      if (var_up)
-        std::snprintf(buf, sizeof buf, "%s variance %.3gx the still part's at %.2f s", kAxis[i],
-                      (var(i) + q * q) / v_ref, block_t0_s_ - start_s_);
-      else
-        std::snprintf(buf, sizeof buf, "%s mean moved by %.3g %s at %.2f s", kAxis[i], dmean * scale,
-                      gyro ? "deg/s" : "m/s^2", block_t0_s_ - start_s_);
-      reason_ = buf;
-      // The block before this one may hold the motion's onset: drop it too.
-      finish(true, block_samples_.empty() ? 0 : block_samples_.size() - 1);
+  const double nr = static_cast<double>(ref_n_);
+  const double dof_ref = nr - static_cast<double>(block_samples_.size());
+  const Vec6 ref_var = ref_ss_ / std::max(dof_ref, 1.0);
+  const Vec6 ref_mean = ref_sum_ / nr;
+  const double ratio_max =
+      std::max(options_.min_variance_ratio, chiSquareQuantile(1.0 - options_.false_alarm, n - 1.0) / (n - 1.0));
+  const double z = std::sqrt(chiSquareQuantile(1.0 - options_.false_alarm, 1.0));
+  static const char* kAxis[6] = {"gyro x", "gyro y", "gyro z", "accel x", "accel y", "accel z"};
+  for (int i = 0; i < 6; ++i) {
+    const bool gyro = i < 3;
+    // The allowance (see StartRestSway); it also keeps a quantised, perfectly quiet axis from
+    // making every last-digit change "motion".
+    const double q = gyro ? sway.gyro_allowance_rad_s : sway.accel_allowance_m_s2;
+    const double v_ref = ref_var(i) + q * q;
+    const double mean_floor = gyro ? sway.gyro_mean_floor_rad_s : sway.accel_mean_floor_m_s2;
+    const double dmean = std::abs(mean(i) - ref_mean(i));
+    const bool var_up = var(i) + q * q > ratio_max * v_ref;
+    // A block much quieter than the ones before it: the start itself was moving.
+    var_down = var(i) + q * q < v_ref / ratio_max;
+    const bool mean_moved = dmean > mean_floor && dmean > z * std::sqrt(v_ref / n + v_ref / nr);
+    if (!(var_up || var_down || mean_moved)) continue;
+    const double scale = gyro ? units::kDegPerRad : 1.0;
+    char buf[256];
+    if (var_down)
+      std::snprintf(buf, sizeof buf, "the first %.2f s moved: %s is %.1fx quieter at %.2f s", block_t0_s_ - start_s_,
+                    kAxis[i], v_ref / (var(i) + q * q), block_t0_s_ - start_s_);
+    else if (var_up)
+      std::snprintf(buf, sizeof buf, "%s variance %.3gx the still part's at %.2f s", kAxis[i],
+                    (var(i) + q * q) / v_ref, block_t0_s_ - start_s_);
+    else
+      std::snprintf(buf, sizeof buf, "%s mean moved by %.3g %s at %.2f s", kAxis[i], dmean * scale,
+                    gyro ? "deg/s" : "m/s^2", block_t0_s_ - start_s_);
+    reason = buf;
+    return i;
+  }
+  var_down = false;
+  return -1;
+}
+
+void StartRestCheck::closeBlock(double block_end_s) {
+  const double n = static_cast<double>(block_n_);
+  bool var_down = false;
+  std::string reason;
+  if (ref_n_ > 0 && moved(fallback_ ? *options_.fallback_sway : options_.sway, var_down, reason) >= 0) {
+    // What would be kept: none after a quieter block, else all but the block before this one.
+    const std::size_t kept = var_down || block_samples_.empty() ? 0 : block_samples_.size() - 1;
+    const double kept_s = kept > 0 ? block_end_s_[kept - 1] - start_s_ : 0.0;
+    bool down2 = false;
+    std::string reason2;
+    if (!fallback_ && options_.fallback_sway && kept_s < options_.min_still_s &&
+        moved(*options_.fallback_sway, down2, reason2) < 0) {
+      fallback_ = true;  // too short to be still: take the sway this rest may have, from here on
+    } else {
+      reason_ = reason;
+      finish(true, kept);  // the block before this one may hold the motion's onset: dropped too
       return;
     }
   }

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct StartRestSway {
   // walk from 13 s: 0.107 m/s^2 within 0.75 s). A foot pitches tens of degrees every stride, which
   // resolves a levelling error of this size within the first strides (PipelineOptions::
   // levelled_tilt_prior), and the standing ZARU refines the gyro bias. A step is still far beyond.
+  // Only a fallback (StartRestOptions::fallback_sway): a longer rest with sway in it levelled worse
+  // than the still part before it (the short walk from 12 / 12.5 s: 0.113 / 0.172 m against 0.103 /
+  // 0.122 m), since the sway's rotation enters the gyro bias.
   static StartRestSway standingFoot() {
     constexpr double deg = 3.14159265358979323846 / 180.0;
     return {0.3, 4.0 * deg, 0.2, 2.0 * deg};
@@ -52,6 +56,9 @@ struct StartRestOptions {
   // push) raises the scatter far more, a person standing still reaches 1.7x in RMS (x-io walks).
   double min_variance_ratio = 4.0;
   StartRestSway sway;
+  // Where the still part under `sway` would be shorter than min_still_s: the motion this one allows
+  // is taken too, from that block on (a standing foot), instead of refusing the rest.
+  std::optional<StartRestSway> fallback_sway;
 };
 
 class StartRestCheck {
@@ -69,6 +76,9 @@ class StartRestCheck {
 
  private:
   void closeBlock(double block_end_s);
+  // The first axis of the block that moved against the blocks before it under `sway`, with the
+  // reason; -1 when none did. var_down: the block is far quieter (the start itself moved).
+  int moved(const StartRestSway& sway, bool& var_down, std::string& reason) const;
   void finish(bool motion, std::size_t blocks_kept);
 
   StartRestOptions options_;
@@ -77,6 +87,7 @@ class StartRestCheck {
   std::size_t seen_ = 0, still_samples_ = 0;
   double still_s_ = 0.0;
   std::string reason_;
+  bool fallback_ = false;  // fallback_sway in force
   // Current block.
   std::size_t block_n_ = 0;
   double block_t0_s_ = 0.0;

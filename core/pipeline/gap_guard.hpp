@@ -42,9 +42,11 @@ struct GapOptions {
   // An interval without the gap flag longer than this many typical intervals is a gap too (a jump in a
   // file's time stamps); a flagged sample is a gap once its interval exceeds 1.5 typical intervals.
   double jump_factor = 3.0;
-  // A few dropped samples are no link gap: shorter than this, they are bridged (GapCheck::bridge),
-  // which costs less than restarting the detectors and the look-ahead (a foot-mounted log drops 1-6
-  // samples at 400 Hz about once a step).
+  // A few dropped samples are no link gap: shorter than this, an interval of more than 1.5 typical
+  // ones is bridged when rates are known on both sides and the clock is the device's
+  // (GapCheck::bridge), which costs less than restarting the detectors and the look-ahead (a
+  // foot-mounted log drops 1-6 samples at 400 Hz about once a step). Otherwise it is integrated over
+  // its whole interval.
   double min_gap_s = 0.05;
   double still_window_s = 0.5;     // samples held after a long gap to decide still or moving
   double still_false_alarm = 1e-3; // probability that a still body's window is called moving
@@ -56,11 +58,12 @@ struct GapCheck {
   double missing_s = 0.0;   // time not covered by any sample (0: no gap)
   bool gap() const { return missing_s > 0.0; }
   // Dropped samples shorter than a gap (an interval of m >= 2 typical ones, rates known on both
-  // sides): m - 1 samples interpolated linearly between the neighbours, each over interval / m, in
-  // order; the sample itself then covers the last share. Holding one rate over the whole interval
-  // instead costs 2 mm per dropped sample of a foot's swing (10 rad/s, 400 Hz): x-io's short walk
-  // drops 243 samples and closed 18 mm worse (docs/validation.md). A linear interpolation is the
-  // best guess whether a row is an instantaneous sample or an interval's mean.
+  // sides, device time): m - 1 samples interpolated linearly between the neighbours, each over
+  // interval / m, in order; the sample itself then covers the last share. Holding one rate over the
+  // whole interval instead errs by the rate's change over the hole, ~2 mrad a hole on a foot's
+  // 10 rad/s swing at 400 Hz: x-io's short walk drops 241 samples in 163 holes and closed 19 mm
+  // worse (docs/validation.md). A line is the best guess whether a row is an instantaneous sample or
+  // an interval's mean. Host time stamps (kHostTime) jitter by arrival: nothing is bridged there.
   std::vector<ImuSample> bridge;
 };
 

@@ -36,8 +36,9 @@ DetectorOptions detectorDefaults(MotionProfile profile) {
   return d;
 }
 
-StartRestSway restSway(MotionProfile profile) {
-  return profile == MotionProfile::Foot ? StartRestSway::standingFoot() : StartRestSway{};
+std::optional<StartRestSway> restSwayFallback(MotionProfile profile) {
+  if (profile == MotionProfile::Foot) return StartRestSway::standingFoot();
+  return std::nullopt;
 }
 
 void applyMotionProfile(MotionProfile profile, PipelineOptions& o) {
@@ -50,7 +51,7 @@ void applyMotionProfile(MotionProfile profile, PipelineOptions& o) {
   o.detector = detectorDefaults(profile);
   o.detector_from_rest = true;
   o.levelled_tilt_prior = true;
-  o.rest_sway = restSway(profile);
+  o.rest_sway_fallback = restSwayFallback(profile);
   o.aiding_options.zaru_after_s = kStanding_s;
   o.aiding_options.zupt_sigma_m_s = kStanceSpeed_m_s / std::sqrt(3.0);
   o.aiding_options.zupt_onset_sigma_m_s = 0.0;

@@ -27,8 +27,8 @@
 //      deg/s along gravity over its first 13 s still). Filter noise: the rest's white noise plus what a swing
 //      adds that the filter does not model: accelerometer scale and cross-axis errors of ~1 % on a swing's
 //      ~20 m/s^2 RMS (0.2 m/s^2, correlated over a 0.5 s swing: 0.14 m/s^2/sqrt(Hz)) and gyro errors of
-//      ~0.5 % on ~5 rad/s (0.025 rad/s over 0.5 s: 0.018 rad/s/sqrt(Hz)). The start rest may sway as a
-//      standing person does (StartRestSway::standingFoot).
+//      ~0.5 % on ~5 rad/s (0.025 rad/s over 0.5 s: 0.018 rad/s/sqrt(Hz)). A start rest too short to be
+//      still may sway as a standing person does (StartRestSway::standingFoot).
 
 #include <optional>
 #include <string_view>
@@ -59,8 +59,8 @@ inline constexpr double kStopRockRate_rad_s = 0.1 * 3.14159265358979323846 / 180
 
 // The statistical detector of a profile (thresholds completed from a rest by optionsFromRest).
 DetectorOptions detectorDefaults(MotionProfile profile);
-// What the profile's start rest may move and still be a rest (a standing foot sways).
-StartRestSway restSway(MotionProfile profile);
+// Where the profile's still start is too short: the sway it may have (a standing foot's), or none.
+std::optional<StartRestSway> restSwayFallback(MotionProfile profile);
 
 // Sets the profile's defaults on `o` (detector, look-ahead, second opinion, ZUPT/ZARU noise, the
 // dynamic noise added to the rest's). Call before the operator's explicit settings.

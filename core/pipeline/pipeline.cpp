@@ -69,7 +69,7 @@ Pipeline::Pipeline(const PipelineOptions& options)
     StartRestOptions ro;
     ro.max_s = options_.rest_capture_s;
     ro.min_still_s = options_.min_rest_s;
-    ro.sway = options_.rest_sway;
+    ro.fallback_sway = options_.rest_sway_fallback;
     // 20 blocks x 6 axes x 3 tests a run: a false cut of a truly still rest in ~1 run of 3000.
     ro.false_alarm = 1e-6;
     rest_check_.emplace(ro, start_time_s_);

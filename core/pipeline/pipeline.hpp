@@ -74,7 +74,8 @@ struct PipelineOptions {
   bool detector_from_rest = true;  // derive the statistical detector's thresholds from the start-of-run rest
   double rest_capture_s = 5.0;     // the declared rest: its longest (its end is detected)
   double min_rest_s = 1.0;         // a shorter still part is refused where the run needs a rest
-  StartRestSway rest_sway;         // what the rest may move and still be one (a standing foot sways)
+  // Where the still start is shorter than min_rest_s: the sway it may have (a standing foot's).
+  std::optional<StartRestSway> rest_sway_fallback;
   // Attitude from the rest: roll and pitch by levelling; yaw by gyrocompassing when feasible unless
   // `user_yaw` (then, and when infeasible, the initial yaw is kept).
   bool level_from_rest = false;

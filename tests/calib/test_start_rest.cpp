@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "core/calib/start_rest.hpp"
@@ -34,10 +35,11 @@ std::vector<ImuSample> record(double seconds, double turn_at_s, double rate, dou
   return v;
 }
 
-StartRestCheck run(const std::vector<ImuSample>& v, double max_s = 5.0, const StartRestSway& sway = {}) {
+StartRestCheck run(const std::vector<ImuSample>& v, double max_s = 5.0,
+                   const std::optional<StartRestSway>& fallback = std::nullopt) {
   StartRestOptions o;
   o.max_s = max_s;
-  o.sway = sway;
+  o.fallback_sway = fallback;
   o.false_alarm = 1e-6;
   StartRestCheck c(o, 0.0);
   for (const auto& s : v)
@@ -75,33 +77,43 @@ TEST(StartRest, ASlowTiltIsMotionThoughItsVarianceIsSmall) {
   EXPECT_LT(c.stillSeconds(), 3.01);
 }
 
-TEST(StartRest, AStandingFootSwaysAndIsStillARest) {
-  // A person shifts weight: from 1 s to 1.5 s the shoe rolls by 1 deg (accel y moves by 0.17 m/s^2,
-  // gyro x reads 2 deg/s). A table's rest ends there; a standing foot's does not. A step at 3 s
-  // (1 rad/s of pitch, 3 m/s^2 forward) ends either.
+namespace {
+// A person shifts weight: from `at_s` for 0.5 s the shoe rolls by 1 deg (accel y moves by 0.17
+// m/s^2, gyro x reads 2 deg/s); with `step_s`, a step then (1 rad/s of pitch, 3 m/s^2 forward).
+std::vector<ImuSample> weightShift(double at_s, double step_s = 1e9) {
   auto v = record(10.0, 1e9, 0.0);
   const double roll_rad = 1.0 * M_PI / 180.0;
   for (auto& s : v) {
-    const double a = std::clamp((s.time_s - 1.0) / 0.5, 0.0, 1.0);
+    const double a = std::clamp((s.time_s - at_s) / 0.5, 0.0, 1.0);
     s.accel_m_s2.y() += 9.81 * std::sin(a * roll_rad);
     if (a > 0.0 && a < 1.0) s.gyro_rad_s.x() += roll_rad / 0.5;
-    rateToIncrement(s);
-  }
-  const auto table = run(v);
-  EXPECT_TRUE(table.motion());
-  EXPECT_LT(table.stillSeconds(), 1.01) << table.reason();
-  const auto foot = run(v, 5.0, StartRestSway::standingFoot());
-  EXPECT_FALSE(foot.motion()) << foot.reason();
-  EXPECT_GT(foot.stillSeconds(), 4.74);
-  for (auto& s : v)
-    if (s.time_s > 3.0) {
+    if (s.time_s > step_s) {
       s.gyro_rad_s.y() += 1.0;
       s.accel_m_s2.x() += 3.0;
-      rateToIncrement(s);
     }
-  const auto step = run(v, 5.0, StartRestSway::standingFoot());
+    rateToIncrement(s);
+  }
+  return v;
+}
+}  // namespace
+
+TEST(StartRest, AStandingFootSwaysWhenItsStillPartIsTooShort) {
+  // The shift at 0.75 s ends a table's rest under 1 s (refused by a run that needs 1 s). A standing
+  // foot's falls back to the sway it may have, and runs to its declared length, or to a step at 3 s.
+  const auto table = run(weightShift(0.75));
+  EXPECT_TRUE(table.motion());
+  EXPECT_LT(table.stillSeconds(), 0.99) << table.reason();
+  const auto foot = run(weightShift(0.75), 5.0, StartRestSway::standingFoot());
+  EXPECT_FALSE(foot.motion()) << foot.reason();
+  EXPECT_GT(foot.stillSeconds(), 4.74);
+  const auto step = run(weightShift(0.75, 3.0), 5.0, StartRestSway::standingFoot());
   EXPECT_TRUE(step.motion());
   EXPECT_NEAR(step.stillSeconds(), 2.75, 0.011) << step.reason();
+  // A shift after 2 s leaves 1.75 s still: that still part is taken, the sway is not.
+  const auto later = run(weightShift(2.0), 5.0, StartRestSway::standingFoot());
+  EXPECT_TRUE(later.motion());
+  EXPECT_GE(later.stillSeconds(), 1.74) << later.reason();
+  EXPECT_LE(later.stillSeconds(), 2.01) << later.reason();
 }
 
 TEST(StartRest, AMovingStartHasNoStillPart) {

@@ -39,7 +39,7 @@ double figure(const std::string& out, const std::string& pattern) {
 }
 
 struct Walk {
-  double closure_m, path_m, stops;
+  double closure_m, path_m, stops, dropped;
 };
 
 Walk walk(const std::string& file, bool smooth) {
@@ -51,7 +51,7 @@ Walk walk(const std::string& file, bool smooth) {
   EXPECT_EQ(r.code, 0) << r.err;
   std::printf("%s%s\n%s", file.c_str(), smooth ? " (smoothed)" : " (causal)", r.out.c_str());
   return {figure(r.out, R"(3-D\s+([0-9.]+) m from the start)"), figure(r.out, R"(path ([0-9.]+) m)"),
-          figure(r.out, R"(zupt\s+([0-9]+) stops)")};
+          figure(r.out, R"(zupt\s+([0-9]+) stops)"), figure(r.out, R"(dropped\s+([0-9]+) samples)")};
 }
 
 // Stance count of a walk: one per stride of the shod foot (~1.1-1.6 m per stride at walking pace).
@@ -72,6 +72,10 @@ TEST(RealRecordings, ShortWalkClosesWithinOnePercentOfItsPath) {
   expectStancesPerStride(smoothed);
   const Walk causal = walk(f, false);
   EXPECT_LE(causal.closure_m, 0.01 * causal.path_m);
+  // Its time stamps skip 243 samples (span / median interval - rows kept); all but the holes before
+  // the typical interval is known are bridged, and said so.
+  EXPECT_GE(smoothed.dropped, 235.0);
+  EXPECT_LE(smoothed.dropped, 243.0);
 }
 
 TEST(RealRecordings, LongWalkClosesWithinThePublishersFigure) {
@@ -90,8 +94,10 @@ TEST(RealRecordings, LongWalkClosesWithinThePublishersFigure) {
 
 TEST(RealRecordings, AWalkThatStartsAfterTwoSecondsStandingIsTaken) {
   // The short walk from 13 s: 2.5 s standing, swaying by ~1 deg (0.107 m/s^2 within 0.75 s), then the
-  // first step. A foot's start rest may sway (StartRestSway::standingFoot); a shorter, swaying
-  // levelling costs a few cm.
+  // first step. Still for 0.5 s only, it was refused; a foot's rest that short falls back to a
+  // standing person's sway (StartRestSway::standingFoot) and levels from 1.0 s, where the weight
+  // shift before the step (5.6 deg/s at 14.3 s) ends it: at the limit, as such a start is. A
+  // shorter, swaying levelling costs a few cm.
   const std::string f = realData("short_walk.csv");
   if (!std::filesystem::exists(f)) GTEST_SKIP() << "real recording absent: " << f;
   std::ifstream in(f);

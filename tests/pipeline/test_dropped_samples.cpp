@@ -53,6 +53,7 @@ struct SwingRun {
   double yaw_rad = 0.0;
   std::size_t outputs = 0;
   std::size_t bridged_samples = 0, holes = 0;
+  double sigma_pos_m = 0.0;  // forward, horizontal (aided)
   bool smoothed = false;
 };
 
@@ -70,6 +71,7 @@ SwingRun run(const std::vector<ImuSample>& rows, AidingMode aiding) {
   result.outputs = out.size();
   result.bridged_samples = p.bridgedSamples();
   result.holes = p.bridgedHoles();
+  result.sigma_pos_m = std::hypot(out.back().sigma_pos_ned_m.x(), out.back().sigma_pos_ned_m.y());
   if (aiding != AidingMode::None) result.smoothed = p.smooth(out);
   return result;
 }
@@ -106,12 +108,27 @@ TEST(DroppedSamples, AreBridgedBetweenTheirNeighbours) {
   EXPECT_TRUE(i.bridge.empty());
   EXPECT_DOUBLE_EQ(i.sample.dt_s, 3 * kH);
   // A logger that halves its rate for good: bridged at first, then the typical interval follows.
-  t = inc.time_s;
+  GapGuard halved{GapOptions{}};
+  t = 0.0;
+  for (int k = 0; k < 50; ++k) halved.check(rateSample(t += kH, kH, w1, f1));
   std::size_t bridged = 0;
-  for (int k = 0; k < 200; ++k) bridged += g.check(rateSample(t += 2 * kH, 2 * kH, w1, f1)).bridge.size();
-  EXPECT_NEAR(g.typicalInterval_s(), 2 * kH, 0.01 * kH);
-  EXPECT_LT(bridged, 30u);
-  EXPECT_GT(bridged, 0u);
+  for (int k = 0; k < 200; ++k) bridged += halved.check(rateSample(t += 2 * kH, 2 * kH, w1, f1)).bridge.size();
+  // A hole counts as 1.5 intervals in the running mean: +2.5 % a sample until 2h is under 1.5 typical
+  // ones (1.025^n > 4/3: 12 samples), then it settles on 2h.
+  EXPECT_NEAR(halved.typicalInterval_s(), 2 * kH, 0.01 * kH);
+  EXPECT_GE(bridged, 10u);
+  EXPECT_LE(bridged, 14u);
+}
+
+TEST(DroppedSamples, HolesCloseTogetherAreEachBridgedWhole) {
+  GapGuard g{GapOptions{}};
+  const Eigen::Vector3d w(0.1, 0.2, 0.3), f(0.0, 0.0, -9.8);
+  double t = 0.0;
+  for (int k = 0; k < 50; ++k) g.check(rateSample(t += kH, kH, w, f));
+  const int holes[] = {7, 1, 3, 7, 2};  // intervals, in typical ones
+  for (int m : holes) EXPECT_EQ(g.check(rateSample(t += m * kH, m * kH, w, f)).bridge.size(), static_cast<std::size_t>(m - 1)) << m;
+  // Host time says when a sample arrived, not when it was taken: a late arrival is no hole.
+  EXPECT_TRUE(g.check(rateSample(t += 3 * kH, 3 * kH, w, f, sample_flags::kHostTime)).bridge.empty());
 }
 
 TEST(DroppedSamples, ASwingThroughHolesKeepsItsAttitude) {
@@ -131,4 +148,9 @@ TEST(DroppedSamples, ASwingThroughHolesKeepsItsAttitude) {
   const SwingRun aided = run(holed.rows, AidingMode::Zupt);
   EXPECT_EQ(aided.outputs, holed.rows.size() + 1);
   EXPECT_TRUE(aided.smoothed);
+  // The filter propagates over the bridged time too (ErrorStateFilter::stepWithin): the uncertainty
+  // grows as over the full record. Without it the 95 ms bridged of 10 s go missing, and the
+  // position sigma, growing faster than t, ends 2.4 % low.
+  const SwingRun aided_full = run(full.rows, AidingMode::Zupt);
+  EXPECT_NEAR(aided.sigma_pos_m, aided_full.sigma_pos_m, 1e-3 * aided_full.sigma_pos_m);
 }

@@ -1,8 +1,8 @@
 // The foot profile's long rests: a foot still for longer than any stance is planted, at zero rate, so
 // ZARU acts there (foot::kStanding_s) and the gyro bias is followed while the foot stands. ZUPT alone
 // cannot see the vertical gyro bias, and a MEMS bias moves after the start rest has measured it (x-io's
-// NGIMU: 0.1 deg/s in its first 13 s still). Its start rest may sway as a standing person does
-// (StartRestSway::standingFoot).
+// NGIMU: 0.1 deg/s in its first 13 s still). A start rest too short to be still may sway as a
+// standing person does (StartRestSway::standingFoot).
 
 #include <gtest/gtest.h>
 
@@ -117,7 +117,8 @@ TEST(FootRest, AFootShufflingInPlaceIsNotTakenForBias) {
 TEST(FootRest, AStartThatSwaysIsLevelledNotRefused) {
   // 2.5 s standing whose shoe rolls by 1 deg between 1.0 and 1.5 s (a weight shift), then a step. A
   // cart's rest ends at the shift (0.75 s still: refused, the run needs the rest's noise figures);
-  // the foot profile's rest sways as a standing person does and runs to the step.
+  // the foot profile's, too short to be still, falls back to a standing person's sway and runs to
+  // the step.
   std::vector<ImuSample> v = standing();
   v.resize(300);  // 3 s at 100 Hz
   const double roll_rad = units::degToRad(1.0);

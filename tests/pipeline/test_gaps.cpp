@@ -80,7 +80,7 @@ double horizontalOffset(const NavState& a, const NavState& b) {
 }  // namespace
 
 TEST(GapGuard, FewDroppedSamplesAreNoGap) {
-  // Shorter than min_gap_s (0.05 s): integrated over the whole interval, no restart.
+  // Shorter than min_gap_s (0.05 s): no restart (bridged: tests/pipeline/test_dropped_samples.cpp).
   GapGuard g{GapOptions{}};
   const Eigen::Vector3d w(0.01, -0.02, 0.03), f(0.1, 0.2, -9.8);
   double t = 0.0;
