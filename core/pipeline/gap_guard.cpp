@@ -48,9 +48,9 @@ GapCheck GapGuard::check(const ImuSample& s) {
   if (!gap) {
     const bool rates = s.has(sample_flags::kHasRates) && last_ && last_->has(sample_flags::kHasRates);
     if (rates && !s.has(sample_flags::kHostTime) && s.dt_s > 1.5 * t) bridge(c, *last_);
-    // Follows a slow clock drift and a changed rate for good (a halved rate within ~12 samples); a hole pulls it by
-    // at most 2.5 % (its interval counts as 1.5 typical ones), so holes close together are still
-    // bridged whole.
+    // Follows a slow clock drift and a changed rate for good (a halved rate within ~12 samples); a
+    // hole pulls it by at most 2.5 % (its interval counts as 1.5 typical ones), so holes close
+    // together are still bridged whole.
     typical_dt_s_ += 0.05 * (std::min(s.dt_s, 1.5 * t) - t);
     last_ = c.sample;
     return c;
